@@ -189,7 +189,9 @@ TEST(MpmiceSetupReader, UnknownAndMissingEosParameters) {
                        "{model: jwl, rho0: 1601, B: 1, R1: 4.5, R2: 1.4, omega: 0.25}"),
                12, "materials[1].eos", "missing required parameter 'A'");
   // Out of the EOS's declared range.
-  expect_error(replace(water_air, "gamma: 4.4,", "gamma: 0.5,"), 12, "materials[1].eos.gamma", "must be >");
+  // The numbers as the shortest text that reads back (0.9, not 0.90000000000000002).
+  expect_error(replace(water_air, "gamma: 4.4,", "gamma: 0.9,"), 12, "materials[1].eos.gamma", "must be > 1, got 0.9");
+  EXPECT_EQ(std::string(error_of(replace(water_air, "gamma: 4.4,", "gamma: 0.9,")).what()).find("0.9000"), std::string::npos);
 }
 
 TEST(MpmiceSetupReader, NegativeDensity) {

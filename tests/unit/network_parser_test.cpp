@@ -69,10 +69,13 @@ nodes:
   - {name: b, component: testkit.Oscillator}
   - {name: probe, component: testkit.Probe}
 connections: [{from: a.motion, to: b.partner}]
-coupling: [{name: g, nodes: [a, b], end_time: 1 s, scheme: implicit, tolerance: 1e-9, max_steps: 500, observers: [probe]}]
+coupling: [{name: g, nodes: [a, b], end_time: 0.1 s, scheme: implicit, tolerance: 1e-9, max_steps: 500, observers: [probe]}]
 )";
   auto p = bcf::parse_network_text(text, "a.yaml");
   ASSERT_TRUE(p.ok()) << all(p.diagnostics);
+  // Times are written as the shortest text that reads back as the same double.
+  EXPECT_NE(bcf::format_network(p.network).find("end_time: 0.1 s"), std::string::npos) << bcf::format_network(p.network);
+  EXPECT_EQ(p.network.couplings[0].end_time, 0.1);
   auto q = bcf::parse_network_text(bcf::format_network(p.network), "b.yaml");
   ASSERT_TRUE(q.ok()) << all(q.diagnostics) << bcf::format_network(p.network);
   EXPECT_EQ(bcf::format_network(q.network), bcf::format_network(p.network));

@@ -2,6 +2,7 @@
 // parser carries on after a problem so that one run of `bcf validate` lists them all.
 #include <bcf/framework/network.hpp>
 #include <bcf/framework/units.hpp>
+#include <bcf/sdk/parameters.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -506,12 +507,8 @@ std::string format_network(const Network& network) {
   }
   if (!network.couplings.empty()) {
     out << YAML::Key << "coupling" << YAML::Value << YAML::BeginSeq;
-    auto seconds = [](double v) {
-      std::ostringstream os;
-      os.precision(17);
-      os << v << " s";
-      return os.str();
-    };
+    // The shortest text that reads back as the same double (0.1 s, not 0.10000000000000001 s).
+    auto seconds = [](double v) { return format_parameter_value(v) + " s"; };
     for (const auto& c : network.couplings) {
       out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
       out << YAML::Key << "nodes" << YAML::Value << YAML::Flow << c.nodes;

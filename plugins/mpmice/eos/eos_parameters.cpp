@@ -3,7 +3,6 @@
 #include <bcf/sdk/error.hpp>
 
 #include <cmath>
-#include <sstream>
 
 namespace bcf::mpmice {
 
@@ -34,25 +33,19 @@ double read_real(const ParameterSet& values, const std::vector<ParameterSpec>& s
   } else {
     throw ParameterError(spec->name, "is required" + (spec->unit.empty() ? std::string() : " [" + spec->unit + "]"));
   }
-  std::ostringstream value;
-  value.precision(17);
-  value << v;
-  if (!std::isfinite(v)) throw ParameterError(spec->name, "must be a finite number, got " + value.str());
+  // Numbers in the messages as the shortest text that reads back as the same double.
+  const std::string value = format_parameter_value(v);
+  if (!std::isfinite(v)) throw ParameterError(spec->name, "must be a finite number, got " + value);
   if (spec->minimum) {
     const double lo = *spec->minimum;
     const bool bad = spec->minimum_exclusive ? !(v > lo) : !(v >= lo);
     if (bad) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "must be " << (spec->minimum_exclusive ? "> " : ">= ") << lo << ", got " << value.str();
-      throw ParameterError(spec->name, msg.str());
+      throw ParameterError(spec->name, std::string("must be ") + (spec->minimum_exclusive ? "> " : ">= ") +
+                                           format_parameter_value(lo) + ", got " + value);
     }
   }
   if (spec->maximum && !(v <= *spec->maximum)) {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "must be <= " << *spec->maximum << ", got " << value.str();
-    throw ParameterError(spec->name, msg.str());
+    throw ParameterError(spec->name, "must be <= " + format_parameter_value(*spec->maximum) + ", got " + value);
   }
   return v;
 }
