@@ -2,6 +2,7 @@
 // What the coupling-group tests of bcf-studio share: the `bcf` command line of the build tree,
 // clicks and right-clicks on the canvas scene, typing into the panel, and the coupled-oscillators
 // network of the user guide built as a person builds it.
+#include "bcf_cli.hpp"
 #include "qt_environment.hpp"
 
 #include "canvas_scene.hpp"
@@ -23,9 +24,7 @@
 
 namespace bcf::studio::test {
 
-inline std::string bcf_cli() {
-  return "BCF_PLUGIN_PATH=" + bcf::test::plugin_dir().string() + " " + (bcf::test::bin_dir() / "bcf").string();
-}
+using bcf::test::bcf_cli;
 
 // `bcf run FILE` in `dir`: what a person would run on the saved file.
 inline bcf::test::CommandResult bcf_run(const std::filesystem::path& file, const std::filesystem::path& out) {

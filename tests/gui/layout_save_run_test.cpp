@@ -1,6 +1,7 @@
 // Files: a hand-written network (no positions) is laid out; a network built and saved by the
 // canvas parses, validates and runs unchanged, in-process and with `bcf run`; RunController runs
 // it on a worker thread and reports node states to the GUI thread.
+#include "bcf_cli.hpp"
 #include "qt_environment.hpp"
 
 #include "auto_layout.hpp"
@@ -130,9 +131,7 @@ TEST(SaveRun, SavedFileParsesValidatesKeepsPositionsAndRuns) {
 TEST(SaveRun, SavedFileRunsWithTheCommandLine) {
   bcf::test::TempDir dir("gui-cli");
   std::string file = saved_network(dir);
-  auto r = bcf::test::run_command("BCF_PLUGIN_PATH=" + bcf::test::plugin_dir().string() + " " +
-                                  (bcf::test::bin_dir() / "bcf").string() + " run " + file + " -q -o " +
-                                  (dir.path() / "out").string());
+  auto r = bcf::test::run_command(bcf::test::bcf_cli() + " run " + file + " -q -o " + (dir.path() / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 

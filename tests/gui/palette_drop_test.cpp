@@ -1,6 +1,7 @@
 // A network built the way a person builds it: components dragged from the palette onto the canvas
 // (the palette's own drag data dropped on the view), connected port to port, a parameter set in
 // the panel; then zoom and fit to view, and the saved file run by `bcf run`.
+#include "bcf_cli.hpp"
 #include "qt_environment.hpp"
 
 #include "canvas_scene.hpp"
@@ -86,9 +87,8 @@ TEST(PaletteDrop, DraggedComponentsConnectedAndSetRunWithTheCommandLine) {
   bcf::test::TempDir dir("gui-palette-drop");
   const auto file = dir.path() / "dropped.yaml";
   ASSERT_TRUE(window.save_file(QString::fromStdString(file.string())));
-  const auto run = bcf::test::run_command("BCF_PLUGIN_PATH='" + bcf::test::plugin_dir().string() + "' '" +
-                                          (bcf::test::bin_dir() / "bcf").string() + "' run '" + file.string() +
-                                          "' -q -o '" + (dir.path() / "out").string() + "' 2>&1");
+  const auto run = bcf::test::run_command(bcf::test::bcf_command("run '" + file.string() + "' -q -o '" +
+                                                                     (dir.path() / "out").string() + "'"));
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

@@ -2,6 +2,7 @@
 // remote host field driven as a person does, undoable, a badge on the node, saved as `bcf run`
 // reads it, and honoured by a run from the canvas (the node runs in a bcf-server child). A bad
 // host:port is an error on the field and on the node, and nothing is written.
+#include "bcf_cli.hpp"
 #include "qt_environment.hpp"
 #include "server_process.hpp"
 
@@ -23,12 +24,9 @@
 
 using bcf::studio::MainWindow;
 using bcf::studio::test::test_registry;
+using bcf::test::bcf_cli;
 
 namespace {
-
-std::string bcf_cli() {
-  return "BCF_PLUGIN_PATH=" + bcf::test::plugin_dir().string() + " " + (bcf::test::bin_dir() / "bcf").string();
-}
 
 // The person's gestures: pick an entry of the placement selector; type into the host field.
 void choose(QComboBox* selector, bcf::PlacementKind kind) {

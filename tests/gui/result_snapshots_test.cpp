@@ -9,6 +9,7 @@
 #include "result_set.hpp"
 #include "results_panel.hpp"
 #include "scene_view.hpp"
+#include "bcf_cli.hpp"
 #include "test_support.hpp"
 #include "xvfb_environment.hpp"
 
@@ -48,9 +49,8 @@ fs::path run_sedov_cosimulation(const fs::path& dir) {
                                      "  - {name: paraview, component: bcf.VtkWriter, parameters: {basename: sedov}}\n"
                                      "connections:\n  - {from: ice.fields, to: paraview.field}\n"
                                      "coupling:\n  - {name: blast, nodes: [ice], end_time: 0.5 s, observers: [paraview]}\n");
-  const std::string command = "BCF_PLUGIN_PATH='" + bcf::test::plugin_dir().string() + "' '" +
-                              (bcf::test::bin_dir() / "bcf").string() + "' run -q '" + network.string() + "' -o '" +
-                              (dir / "out").string() + "' 2>&1";
+  const std::string command =
+      bcf::test::bcf_command("run -q '" + network.string() + "' -o '" + (dir / "out").string() + "'");
   const auto result = bcf::test::run_command(command);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return dir / "out" / "run.h5";

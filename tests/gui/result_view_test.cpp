@@ -14,6 +14,7 @@
 #include "results_panel.hpp"
 #include "run_controller.hpp"
 #include "scene_view.hpp"
+#include "bcf_cli.hpp"
 #include "test_support.hpp"
 #include "xvfb_environment.hpp"
 
@@ -77,9 +78,7 @@ QString output_png(const char* name) {
 
 // `bcf run` of a network file; the archive it wrote.
 fs::path bcf_run(const fs::path& network, const fs::path& out) {
-  const std::string command = "BCF_PLUGIN_PATH='" + bcf::test::plugin_dir().string() + "' '" +
-                              (bcf::test::bin_dir() / "bcf").string() + "' run '" + network.string() + "' -o '" +
-                              out.string() + "' 2>&1";
+  const std::string command = bcf::test::bcf_command("run '" + network.string() + "' -o '" + out.string() + "'");
   const auto result = bcf::test::run_command(command);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return out / "run.h5";

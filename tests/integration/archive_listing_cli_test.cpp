@@ -6,6 +6,7 @@
 #include <bcf/framework/archive.hpp>
 #include <bcf/sdk/error.hpp>
 
+#include "bcf_cli.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -19,11 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using bcf::test::TempDir;
-
-std::string bcf_command(const std::string& arguments) {
-  return "BCF_PLUGIN_PATH='" + bcf::test::plugin_dir().string() + "' '" + (bcf::test::bin_dir() / "bcf").string() +
-         "' " + arguments + " 2>&1";
-}
+using bcf::test::bcf_command;
 
 // Overwrites every stored chunk of a chunked dataset with 0xff bytes, so that inflating it fails.
 // Returns how many chunks were damaged.

@@ -1,6 +1,7 @@
 // `bcf archive FILE` lists a run archive's snapshot series (count, first and last time and step)
 // beside its status and outputs, for a completed and for a failed co-simulation; a file that is
 // not an archive is refused with its name and exit code 2.
+#include "bcf_cli.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -9,11 +10,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using bcf::test::TempDir;
-
-std::string bcf_command(const std::string& arguments) {
-  return "BCF_PLUGIN_PATH='" + bcf::test::plugin_dir().string() + "' '" + (bcf::test::bin_dir() / "bcf").string() +
-         "' " + arguments + " 2>&1";
-}
+using bcf::test::bcf_command;
 
 // A 1 kg, 1 N/m oscillator stepped in 1 ms windows to 10 ms with a probe observing its motion.
 fs::path write_network(const fs::path& dir, const std::string& extra) {
