@@ -43,6 +43,144 @@ struct Sample {
 // of any real problem's mass).
 constexpr double flush_mass = 1e-250;
 
+
+// The face-normal advection (no corner pieces: 1D, 3D, and 2D without corner transport), the
+// same arithmetic in the same order as the general loop in advect() below, instantiated per
+// dimension, order and whether the patch has blocked cells (none: their reads are skipped), so
+// that the axis loops unroll and a face is a straight run of loads and arithmetic.
+template <int Dim>
+struct FaceFlux {
+  double mass, energy, volume, momentum[Dim];
+};
+
+template <int Dim>
+struct LagrangianValues {
+  const double* rho;
+  const double* esp;
+  const double* vsp;
+  const double* vel[Dim];
+};
+
+// The fluxes (towards +axis) through face f with face velocity uf; false when nothing crosses
+// it (no flow, or an empty donor).
+template <int Dim, bool SecondOrder, bool Blocked>
+inline bool face_normal_flux(const LagrangianValues<Dim>& q, const std::uint8_t* blocked, std::int64_t f, std::int64_t s,
+                             double uf, double area, double dt, double dx, FaceFlux<Dim>& out) {
+  if (uf == 0.0) return false;
+  const std::int64_t d = uf > 0.0 ? f - s : f;
+  const double rd = q.rho[d];
+  if (!(rd > 0.0)) return false;
+  double r_slab = rd, e_slab = q.esp[d], v_slab = q.vsp[d];
+  double u_slab[Dim];
+  for (int b = 0; b < Dim; ++b) u_slab[b] = q.vel[b][d];
+  if constexpr (SecondOrder) {
+    if (!Blocked || (!blocked[d - s] && !blocked[d + s])) {
+      const double offset = 0.5 * (1.0 - std::abs(uf) * dt / dx) * (uf > 0.0 ? 1.0 : -1.0);
+      const double r_lo = q.rho[d - s], r_hi = q.rho[d + s];
+      r_slab += offset * limited_difference(rd - r_lo, r_hi - rd);
+      // Specific values: only between cells that hold this material.
+      if (r_lo > 0.0 && r_hi > 0.0) {
+        e_slab += offset * limited_difference(q.esp[d] - q.esp[d - s], q.esp[d + s] - q.esp[d]);
+        v_slab += offset * limited_difference(q.vsp[d] - q.vsp[d - s], q.vsp[d + s] - q.vsp[d]);
+        for (int b = 0; b < Dim; ++b)
+          u_slab[b] += offset * limited_difference(q.vel[b][d] - q.vel[b][d - s], q.vel[b][d + s] - q.vel[b][d]);
+      }
+    }
+  }
+  double k_slab = 0.0;
+  for (int b = 0; b < Dim; ++b) k_slab += u_slab[b] * u_slab[b];
+  e_slab += 0.5 * k_slab;
+  const double flux = r_slab * area * uf * dt;  // mass moving towards +axis
+  out.mass = flux;
+  out.energy = flux * e_slab;
+  out.volume = flux * v_slab;
+  for (int b = 0; b < Dim; ++b) out.momentum[b] = flux * u_slab[b];
+  return true;
+}
+
+template <int Dim, bool SecondOrder, bool Blocked>
+void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt) {
+  const PatchLayout& l = patch.layout;
+  const std::uint8_t* blocked = patch.blocked.data();
+  const int nx = l.cells[0];
+  for (std::size_t m = 0; m < s.count(); ++m) {
+    MaterialWork& w = patch.work[m];
+    LagrangianValues<Dim> q{w.lagrangian_density.data(), w.lagrangian_total_energy.data(), w.lagrangian_specific_volume.data(), {}};
+    double* mom[Dim];
+    for (int b = 0; b < Dim; ++b) {
+      q.vel[b] = w.lagrangian_velocity[std::size_t(b)].data();
+      mom[b] = w.momentum[std::size_t(b)].data();
+    }
+    double* mass = w.mass.data();
+    double* energy = w.total_energy.data();
+    double* volume = w.volume.data();
+    for (int a = 0; a < Dim; ++a) {
+      const std::size_t ax = std::size_t(a);
+      const std::int64_t s_a = l.stride[ax];
+      const double dx = s.grid.spacing[ax];
+      const double* uface = w.face_velocity[ax].data();
+      const double* area = patch.face_area[ax].data() + l.ghosts[0];  // by interior x index
+      const int hi_j = l.cells[1] + (a == 1), hi_k = l.cells[2] + (a == 2);
+      for (int k = 0; k < hi_k; ++k)
+        for (int j = 0; j < hi_j; ++j) {
+          const std::int64_t row = l.local(0, j, k);
+          FaceFlux<Dim> F;
+          if (a == 0) {
+            // Along x the cell left of face i is the one right of face i - 1: its running sums
+            // stay in registers (the same additions in the same order as in memory).
+            double cm = 0.0, ce = 0.0, cv = 0.0, cu[Dim] = {};
+            for (int i = 0; i <= nx; ++i) {
+              const std::int64_t f = row + i;
+              const bool crossing = face_normal_flux<Dim, SecondOrder, Blocked>(q, blocked, f, 1, uface[f], area[i], dt, dx, F);
+              if (i > 0) {
+                if (crossing) {
+                  cm -= F.mass, ce -= F.energy, cv -= F.volume;
+                  for (int b = 0; b < Dim; ++b) cu[b] -= F.momentum[b];
+                }
+                mass[f - 1] = cm, energy[f - 1] = ce, volume[f - 1] = cv;
+                for (int b = 0; b < Dim; ++b) mom[b][f - 1] = cu[b];
+              }
+              if (i < nx) {
+                cm = mass[f], ce = energy[f], cv = volume[f];
+                for (int b = 0; b < Dim; ++b) cu[b] = mom[b][f];
+                if (crossing) {
+                  cm += F.mass, ce += F.energy, cv += F.volume;
+                  for (int b = 0; b < Dim; ++b) cu[b] += F.momentum[b];
+                }
+              }
+            }
+            continue;
+          }
+          const int along = a == 1 ? j : k;
+          const bool receiver_inside = along < l.cells[ax], left_inside = along > 0;
+          for (int i = 0; i < nx; ++i) {
+            const std::int64_t f = row + i;
+            if (!face_normal_flux<Dim, SecondOrder, Blocked>(q, blocked, f, s_a, uface[f], area[i], dt, dx, F)) continue;
+            if (receiver_inside) {
+              mass[f] += F.mass, energy[f] += F.energy, volume[f] += F.volume;
+              for (int b = 0; b < Dim; ++b) mom[b][f] += F.momentum[b];
+            }
+            if (left_inside) {
+              const std::int64_t L = f - s_a;
+              mass[L] -= F.mass, energy[L] -= F.energy, volume[L] -= F.volume;
+              for (int b = 0; b < Dim; ++b) mom[b][L] -= F.momentum[b];
+            }
+          }
+        }
+    }
+  }
+}
+
+template <int Dim>
+void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt, bool second_order, bool any_blocked) {
+  if (second_order) {
+    if (any_blocked) return advect_face_normal<Dim, true, true>(s, patch, dt);
+    return advect_face_normal<Dim, true, false>(s, patch, dt);
+  }
+  if (any_blocked) return advect_face_normal<Dim, false, true>(s, patch, dt);
+  advect_face_normal<Dim, false, false>(s, patch, dt);
+}
+
 }  // namespace
 
 void IceSolver::Impl::advect(PatchData& patch, double dt) {
@@ -52,6 +190,12 @@ void IceSolver::Impl::advect(PatchData& patch, double dt) {
   const bool second_order = options.advection_order == 2;
   const bool corner_transport = options.corner_transport && dim == 2;
   const std::uint8_t* blocked = patch.blocked.data();
+  if (!corner_transport) {
+    const bool any_blocked = std::any_of(patch.blocked.begin(), patch.blocked.end(), [](std::uint8_t b) { return b != 0; });
+    if (dim == 1) return advect_face_normal<1>(*this, patch, dt, second_order, any_blocked);
+    if (dim == 2) return advect_face_normal<2>(*this, patch, dt, second_order, any_blocked);
+    return advect_face_normal<3>(*this, patch, dt, second_order, any_blocked);
+  }
   for (std::size_t m = 0; m < n; ++m) {
     MaterialWork& w = patch.work[m];
     const double* rho = w.lagrangian_density.data();
