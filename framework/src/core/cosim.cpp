@@ -46,6 +46,14 @@ struct ExchangeRoute {
   std::string to_port;
 };
 
+// A member's exchange output with its "node.port" key and the routes it feeds, worked out once,
+// so that publishing it every window builds no strings and searches no lists.
+struct ExchangeOutput {
+  std::string port;
+  std::string key;
+  std::vector<std::size_t> routes;  // indices into Coordinator::routes_
+};
+
 class Coordinator {
 public:
   Coordinator(RunState& state, const CouplingDecl& group) : state_(state), group_(group) {
@@ -54,6 +62,15 @@ public:
       for (const auto& r : members_[j]->inputs)
         if (r.exchange)
           routes_.push_back({index_of(r.source.node), r.source.port, j, r.port});
+    exchange_outputs_.resize(members_.size());
+    for (std::size_t i = 0; i < members_.size(); ++i)
+      for (const auto& p : members_[i]->descriptor().ports) {
+        if (p.direction != PortDirection::Output || !p.exchange) continue;
+        ExchangeOutput out{p.name, Endpoint{members_[i]->name(), p.name}.str(), {}};
+        for (std::size_t r = 0; r < routes_.size(); ++r)
+          if (routes_[r].from == i && routes_[r].from_port == p.name) out.routes.push_back(r);
+        exchange_outputs_[i].push_back(std::move(out));
+      }
     std::map<std::string, std::size_t> slot_of_source;  // "node.port" -> archive slot
     for (const auto& name : group.observers) {
       NodeRuntime& o = state.node(name);
@@ -214,19 +231,19 @@ private:
   // Fetch a member's exchange outputs, reject NaN, and hand them to its partners.
   void publish(std::size_t i, bool skip_relaxed = false) {
     NodeRuntime& m = *members_[i];
-    for (const auto& p : m.descriptor().ports) {
-      if (p.direction != PortDirection::Output || !p.exchange) continue;
-      auto data = m.instance->output(p.name);
+    for (const ExchangeOutput& out : exchange_outputs_[i]) {
+      auto data = m.instance->output(out.port);
       if (!data) continue;
       // Unchanged since the last window (a solver that hands on a snapshot only at its output
       // times): its partners hold it already, and it was checked then.
-      if (data == state_.latest({m.name(), p.name})) continue;
-      if (auto where = find_nan(*data)) throw SolverError("output '" + p.name + "' contains NaN at " + *where);
-      state_.remember(m.name(), p.name, data);
-      for (const auto& r : routes_)
-        if (r.from == i && r.from_port == p.name &&
-            !(skip_relaxed && std::find(relaxed_.begin(), relaxed_.end(), &r) != relaxed_.end()))
-          members_[r.to]->instance->set_input(r.to_port, data);
+      if (data == state_.latest_by_key(out.key)) continue;
+      if (auto where = find_nan(*data)) throw SolverError("output '" + out.port + "' contains NaN at " + *where);
+      state_.remember_by_key(out.key, data);
+      for (std::size_t index : out.routes) {
+        const ExchangeRoute& r = routes_[index];
+        if (skip_relaxed && std::find(relaxed_.begin(), relaxed_.end(), &r) != relaxed_.end()) continue;
+        members_[r.to]->instance->set_input(r.to_port, data);
+      }
     }
   }
 
@@ -271,6 +288,7 @@ private:
     if (relaxed_.empty())
       throw Error("coupling group '" + group_.name + "' is implicit but no exchange connection feeds a member's output "
                   "back to an earlier member; name the relaxed output with 'relax: NODE.PORT'");
+    relaxed_key_ = Endpoint{node, port}.str();
   }
 
   void implicit_window(double t, double window, const std::vector<double>& stable, std::int64_t step) {
@@ -280,7 +298,7 @@ private:
     for (std::size_t i = 0; i < members_.size(); ++i)
       guarded(*members_[i], step, t, "save_state", [&] { saved[i] = members_[i]->instance->save_state(); });
 
-    auto current = state_.latest({source.name(), feedback.from_port});
+    auto current = state_.latest_by_key(relaxed_key_);
     if (!current) throw Error("node '" + source.name() + "' published no '" + feedback.from_port + "' to relax");
     std::vector<double> x = flatten_arrays(*current);
     std::vector<double> r_prev;
@@ -296,7 +314,7 @@ private:
         advance_member(i, t, window, stable[i], step);
         guarded(*members_[i], step, t + window, "exchange", [&] { publish(i, true); });
       }
-      auto produced = state_.latest({source.name(), feedback.from_port});
+      auto produced = state_.latest_by_key(relaxed_key_);
       std::vector<double> hx = flatten_arrays(*produced);
       if (hx.size() != x.size())
         throw Error("node '" + source.name() + "': the size of '" + feedback.from_port + "' changed within a coupling window");
@@ -324,7 +342,7 @@ private:
     total_iterations_ += iteration + 1;
     // The converged output goes to its consumer for the next window.
     for (const ExchangeRoute* r : relaxed_)
-      members_[r->to]->instance->set_input(r->to_port, state_.latest({source.name(), feedback.from_port}));
+      members_[r->to]->instance->set_input(r->to_port, state_.latest_by_key(relaxed_key_));
   }
 
   void write_checkpoint(double t, std::int64_t step, double next_checkpoint) {
@@ -394,6 +412,8 @@ private:
   std::vector<ObserverFeed> feeds_;
   std::vector<std::shared_ptr<const PortData>> archived_;  // by ObserverFeed::archive_slot: last snapshot written
   std::vector<ExchangeRoute> routes_;
+  std::vector<std::vector<ExchangeOutput>> exchange_outputs_;  // per member
+  std::string relaxed_key_;  // "node.port" of the relaxed output (implicit groups)
   std::vector<const ExchangeRoute*> relaxed_;
   std::int64_t total_iterations_ = 0;
   bool stopped_ = false;

@@ -41,8 +41,12 @@ void RunState::deliver_inputs(NodeRuntime& n, bool include_exchange) {
 }
 
 void RunState::remember(const std::string& node, const std::string& port, std::shared_ptr<const PortData> data) {
+  remember_by_key(Endpoint{node, port}.str(), std::move(data));
+}
+
+void RunState::remember_by_key(const std::string& key, std::shared_ptr<const PortData> data) {
   std::lock_guard lock(mutex_);
-  outputs_[node + "." + port] = std::move(data);
+  outputs_[key] = std::move(data);
 }
 
 void RunState::collect_outputs(NodeRuntime& n, bool archive_it) {

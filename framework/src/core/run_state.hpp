@@ -55,6 +55,8 @@ public:
   void collect_outputs(NodeRuntime& n, bool archive_it = true);
   // Remember one output without archiving (exchange data during a co-simulation).
   void remember(const std::string& node, const std::string& port, std::shared_ptr<const PortData> data);
+  // The same by its "node.port" key, for callers that keep the key.
+  void remember_by_key(const std::string& key, std::shared_ptr<const PortData> data);
 
   std::map<std::string, std::shared_ptr<const PortData>> outputs_snapshot();
 
