@@ -467,10 +467,85 @@ void IceSolver::Impl::apply_energy_floor(PatchData& patch, std::size_t c, double
   }
 }
 
+namespace {
+
+// to_primitive() for a single material in one pass over the cells: the correction is added whole
+// (weight / Σ weight and m / Σ m are both exactly 1 for one material of finite mass), there are
+// no traces and no floor, and a non-finite e is reported only after every cell's mass passed, so
+// the results and the error reported are those of the two passes of the general path.
+template <int Dim>
+void to_primitive_single(IceSolver::Impl& s, PatchData& patch) {
+  const PatchLayout& l = patch.layout;
+  const std::size_t cur = std::size_t(s.current), next = 1 - cur;
+  MaterialWork& w = patch.work[0];
+  MaterialState& ns = patch.state[next][0];
+  const MaterialState& os = patch.state[cur][0];
+  const std::uint8_t* blocked = patch.blocked.data();
+  const double* correction = patch.energy_correction.data();
+  const double* cell_volume = patch.cell_volume.data();
+  const double* mass = w.mass.data();
+  const double* vol = w.volume.data();
+  double* energy = w.total_energy.data();
+  const double* mom[Dim];
+  double* vel[Dim];
+  for (int a = 0; a < Dim; ++a) {
+    mom[a] = w.momentum[std::size_t(a)].data();
+    vel[a] = ns.velocity[std::size_t(a)].data();
+  }
+  double* rho = ns.bulk_density.data();
+  double* esp = ns.specific_energy.data();
+  double* rho_material = ns.material_density.data();
+  const double* rho_material_old = os.material_density.data();
+  auto fail = [&](int i, int j, int k, int m, const char* reason, double value) {
+    if (!patch.error.set) patch.error = ErrorRecord{true, {l.first[0] + i, l.first[1] + j, l.first[2] + k}, m, reason, value, {}};
+  };
+  bool bad_energy = false;
+  int bad_cell[3] = {0, 0, 0};
+  double bad_value = 0.0;
+  for (int k = 0; k < l.cells[2]; ++k)
+    for (int j = 0; j < l.cells[1]; ++j) {
+      const std::int64_t row = l.local(0, j, k);
+      for (int i = 0; i < l.cells[0]; ++i) {
+        const std::int64_t c = row + i;
+        if (blocked[c]) continue;
+        const double m = mass[c];
+        if (!(m >= 0.0)) return fail(i, j, k, 0, "negative or NaN mass after advection (CFL too large?)", m);
+        const double total = 0.0 + m;
+        if (!(total > 0.0)) return fail(i, j, k, -1, "no material left in the cell after advection", total);
+        if (std::isfinite(m))
+          energy[c] += correction[c];
+        else
+          s.share_energy_correction(patch, std::size_t(c), total);
+        const double inv = 1.0 / m;
+        double u2 = 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          const double u = mom[a][c] * inv;
+          vel[a][c] = u;
+          u2 += u * u;
+        }
+        const double e = energy[c] * inv - 0.5 * u2;
+        // The sign of e is checked in the equilibration, against the EOS (ice_solver.cpp).
+        if (!std::isfinite(e) && !bad_energy) bad_energy = true, bad_cell[0] = i, bad_cell[1] = j, bad_cell[2] = k, bad_value = e;
+        rho[c] = m / cell_volume[c];
+        esp[c] = e;
+        // Guess for the equilibration: ρ° = m / (m v), else the previous value.
+        rho_material[c] = vol[c] > 0.0 ? m / vol[c] : rho_material_old[c];
+      }
+    }
+  if (bad_energy) fail(bad_cell[0], bad_cell[1], bad_cell[2], 0, "NaN or infinite specific internal energy after advection", bad_value);
+}
+
+}  // namespace
+
 void IceSolver::Impl::to_primitive(PatchData& patch) {
   const PatchLayout& l = patch.layout;
   const std::size_t n = count();
   const int dim = dimension();
+  if (n == 1) {
+    if (dim == 1) return to_primitive_single<1>(*this, patch);
+    if (dim == 2) return to_primitive_single<2>(*this, patch);
+    return to_primitive_single<3>(*this, patch);
+  }
   const std::size_t cur = std::size_t(current), next = 1 - cur;
   auto fail = [&](int i, int j, int k, int m, const char* reason, double value) {
     if (!patch.error.set) patch.error = ErrorRecord{true, {l.first[0] + i, l.first[1] + j, l.first[2] + k}, m, reason, value, {}};
