@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace bcf::mpmice {
 
@@ -171,11 +173,166 @@ void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt) {
   }
 }
 
+// The second-order face-normal advection of a patch without blocked cells (the common case), the
+// same arithmetic as face_normal_flux() but written with selects instead of branches, so that the
+// compiler vectorises each row: the donor (the cell below or above the face) and its neighbours
+// are picked from the four cells around the face, the fluxes of a chunk of the row are computed
+// into buffers, then added to the cells. Where face_normal_flux() reports nothing crossing, the
+// buffers hold -0 for the receiver's addition and +0 for the donor side's subtraction: x + (-0)
+// and x - (+0) are exactly x for every x, signed zeros included, so the sums are bitwise those of
+// skipping the face.
+constexpr int row_chunk = 64;
+
+// Two adjacent faces at once in a pair of doubles (GCC/Clang vector extensions: each lane does
+// exactly the scalar IEEE operations, comparisons give lane masks, `mask ? x : y` selects).
+using Pair = double __attribute__((vector_size(16)));
+using PairMask = std::int64_t __attribute__((vector_size(16)));
+
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
+inline Pair abs_pair(Pair x) {  // std::abs: the sign bit cleared
+  PairMask bits;
+  std::memcpy(&bits, &x, sizeof x);
+  bits &= PairMask{INT64_MAX, INT64_MAX};
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+// limited_difference() lane by lane: the same operations, its branches as selects
+// (std::min(x, y) is y < x ? y : x).
+inline Pair limited_difference_pair(Pair a, Pair b) {
+  const Pair zero = {0.0, 0.0};
+  const Pair c = abs_pair(0.5 * (a + b)), abs_a = abs_pair(a), abs_b = abs_pair(b);
+  const Pair smaller = abs_b < abs_a ? abs_b : abs_a;
+  const Pair twice = 2.0 * smaller;
+  const Pair m = twice < c ? twice : c;
+  const Pair signed_m = a > zero ? m : -m;
+  return a * b <= zero ? zero : signed_m;
+}
+
+// face_normal_flux<Dim, true, false> for faces t and t + 1 of a chunk starting at cell index
+// base, into the chunk's receiver (in) and donor-side (out) buffers.
+template <int Dim>
+inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface, const double* area, std::int64_t base, int t,
+                        std::int64_t s, double dt, double dx, double (&in)[3 + Dim][row_chunk + 1],
+                        double (&out)[3 + Dim][row_chunk + 1]) {
+  constexpr int Q = 3 + Dim;
+  const Pair zero = {0.0, 0.0}, minus_zero = {-0.0, -0.0};
+  const std::int64_t f = base + t;
+  const Pair uf = load_pair(uface + f);
+  const PairMask up = uf > zero;  // donor below the face
+  // The donor d and its neighbours d - s, d + s, selected from the four cells around the face.
+  Pair lo[Q], d[Q], hi[Q];
+  for (int q = 0; q < Q; ++q) {
+    const Pair x0 = load_pair(src[q] + f - 2 * s), x1 = load_pair(src[q] + f - s), x2 = load_pair(src[q] + f),
+               x3 = load_pair(src[q] + f + s);
+    lo[q] = up ? x0 : x1, d[q] = up ? x1 : x2, hi[q] = up ? x2 : x3;
+  }
+  const PairMask crossing = (uf != zero) & (d[0] > zero);
+  const PairMask full = (lo[0] > zero) & (hi[0] > zero);
+  const Pair plus_one = {1.0, 1.0}, minus_one = {-1.0, -1.0};
+  const Pair offset = 0.5 * (1.0 - abs_pair(uf) * dt / dx) * (up ? plus_one : minus_one);
+  Pair slab[Q];
+  slab[0] = d[0] + offset * limited_difference_pair(d[0] - lo[0], hi[0] - d[0]);
+  for (int q = 1; q < Q; ++q) {
+    const Pair reconstructed = d[q] + offset * limited_difference_pair(d[q] - lo[q], hi[q] - d[q]);
+    slab[q] = full ? reconstructed : d[q];
+  }
+  Pair k_slab = zero;
+  for (int b = 0; b < Dim; ++b) k_slab += slab[3 + b] * slab[3 + b];
+  slab[1] += 0.5 * k_slab;
+  const Pair flux = slab[0] * load_pair(area + t) * uf * dt;
+  store_pair(&in[0][t], crossing ? flux : minus_zero);
+  store_pair(&out[0][t], crossing ? flux : zero);
+  for (int q = 1; q < Q; ++q) {
+    const Pair fq = flux * slab[q];
+    store_pair(&in[q][t], crossing ? fq : minus_zero);
+    store_pair(&out[q][t], crossing ? fq : zero);
+  }
+}
+
+template <int Dim>
+void advect_face_normal_rows(const IceSolver::Impl& s, PatchData& patch, double dt) {
+  constexpr int Q = 3 + Dim;  // mass, energy, m v, momentum
+  const PatchLayout& l = patch.layout;
+  const int nx = l.cells[0];
+  for (std::size_t m = 0; m < s.count(); ++m) {
+    MaterialWork& w = patch.work[m];
+    const double* src[Q];
+    double* dst[Q];
+    src[0] = w.lagrangian_density.data(), src[1] = w.lagrangian_total_energy.data(), src[2] = w.lagrangian_specific_volume.data();
+    dst[0] = w.mass.data(), dst[1] = w.total_energy.data(), dst[2] = w.volume.data();
+    LagrangianValues<Dim> values{src[0], src[1], src[2], {}};
+    for (int b = 0; b < Dim; ++b) {
+      src[3 + b] = w.lagrangian_velocity[std::size_t(b)].data();
+      dst[3 + b] = w.momentum[std::size_t(b)].data();
+      values.vel[b] = src[3 + b];
+    }
+    for (int a = 0; a < Dim; ++a) {
+      const std::size_t ax = std::size_t(a);
+      const std::int64_t sa = l.stride[ax];
+      const double dx = s.grid.spacing[ax];
+      const double* uface = w.face_velocity[ax].data();
+      const double* area = patch.face_area[ax].data() + l.ghosts[0];  // by interior x index
+      const int hi_j = l.cells[1] + (a == 1), hi_k = l.cells[2] + (a == 2);
+      for (int k = 0; k < hi_k; ++k)
+        for (int j = 0; j < hi_j; ++j) {
+          const std::int64_t row = l.local(0, j, k);
+          const int along = a == 0 ? 1 : a == 1 ? j : k;
+          const bool receiver_inside = a == 0 || along < l.cells[ax], left_inside = a == 0 || along > 0;
+          for (int i0 = 0; i0 < nx; i0 += row_chunk) {
+            const int cells = std::min(row_chunk, nx - i0);
+            const int faces = cells + (a == 0);  // along x the chunk's cells need their high faces too
+            const std::int64_t base = row + i0;
+            double in[Q][row_chunk + 1], out[Q][row_chunk + 1];
+            int paired = 0;
+            for (; paired + 1 < faces; paired += 2) pair_fluxes<Dim>(src, uface, area + i0, base, paired, sa, dt, dx, in, out);
+            for (int t = paired; t < faces; ++t) {
+              // The odd face: the scalar form (the same operations).
+              FaceFlux<Dim> F;
+              const bool crossing = face_normal_flux<Dim, true, false>(values, nullptr, base + t, sa, uface[base + t], area[i0 + t], dt, dx, F);
+              double v[Q] = {F.mass, F.energy, F.volume};
+              for (int b = 0; b < Dim; ++b) v[3 + b] = F.momentum[b];
+              for (int c = 0; c < Q; ++c) {
+                in[c][t] = crossing ? v[c] : -0.0;
+                out[c][t] = crossing ? v[c] : 0.0;
+              }
+            }
+            if (a == 0) {
+              // Cell i gets its low face's flux, then loses its high face's (face order).
+              for (int q = 0; q < Q; ++q) {
+                double* x = dst[q] + base;
+                for (int t = 0; t < cells; ++t) x[t] = (x[t] + in[q][t]) - out[q][t + 1];
+              }
+              continue;
+            }
+            if (receiver_inside)
+              for (int q = 0; q < Q; ++q) {
+                double* x = dst[q] + base;
+                for (int t = 0; t < cells; ++t) x[t] += in[q][t];
+              }
+            if (left_inside)
+              for (int q = 0; q < Q; ++q) {
+                double* x = dst[q] + base - sa;
+                for (int t = 0; t < cells; ++t) x[t] -= out[q][t];
+              }
+          }
+        }
+    }
+  }
+}
+
 template <int Dim>
 void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt, bool second_order, bool any_blocked) {
   if (second_order) {
     if (any_blocked) return advect_face_normal<Dim, true, true>(s, patch, dt);
-    return advect_face_normal<Dim, true, false>(s, patch, dt);
+    return advect_face_normal_rows<Dim>(s, patch, dt);
   }
   if (any_blocked) return advect_face_normal<Dim, false, true>(s, patch, dt);
   advect_face_normal<Dim, false, false>(s, patch, dt);
