@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <utility>
 
 namespace {
 
@@ -142,6 +144,41 @@ TEST(MpmicePatchLayout, OneCellAxisReflectsTwiceIntoItself) {
   s = source_of(d, p, 0, -2);
   EXPECT_EQ(s.j, 0);
   EXPECT_EQ(s.flip, 0);
+}
+
+TEST(MpmicePatchLayout, GhostRunsAreTheGhostCopiesMerged) {
+  // The ghost fills copy runs (patch_layout.hpp): each patch's runs must name exactly its ghost
+  // copies, cell by cell (destination -> source patch, source cell, flip), each once, and merge
+  // the contiguous ones (a 3D grid with every rule, uneven patches and a thin merged remainder).
+  GridGeometry g;
+  g.dimension = 3;
+  g.cells = {13, 9, 7};
+  const std::array<std::array<GhostRule, 2>, 3> r{{{GhostRule::periodic, GhostRule::periodic},
+                                                   {GhostRule::reflect, GhostRule::zero_gradient},
+                                                   {GhostRule::zero_gradient, GhostRule::reflect}}};
+  const auto d = decompose(g, {5, 4, 3}, 2, r);
+  ASSERT_GT(d.patches.size(), 8u);
+  for (const PatchLayout& p : d.patches) {
+    std::map<std::int64_t, std::pair<std::int64_t, int>> copies;  // destination -> (source, patch * 8 + flip)
+    for (const GhostCopy& c : p.ghost_copies) copies[c.destination] = {c.source, c.source_patch * 8 + c.flip};
+    std::size_t cells = 0;
+    for (const GhostRun& run : p.ghost_runs) {
+      ASSERT_GE(run.length, 1);
+      for (std::int32_t i = 0; i < run.length; ++i) {
+        const auto it = copies.find(run.destination + i);
+        ASSERT_NE(it, copies.end()) << "run cell " << run.destination + i << " is no ghost";
+        EXPECT_EQ(it->second.first, run.source + i);
+        EXPECT_EQ(it->second.second, run.source_patch * 8 + run.flip);
+        copies.erase(it);  // each ghost once
+        ++cells;
+      }
+    }
+    EXPECT_TRUE(copies.empty());
+    EXPECT_EQ(cells, p.ghost_copies.size());
+    // A row of ghosts between patches (no x reflection here) is one run, so the runs are far
+    // fewer than the copies: at most one per ghost row segment and source patch.
+    EXPECT_LT(p.ghost_runs.size() * 2, p.ghost_copies.size());
+  }
 }
 
 }  // namespace

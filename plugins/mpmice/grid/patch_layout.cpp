@@ -100,6 +100,17 @@ PatchDecomposition decompose(const GridGeometry& grid, const std::array<int, 3>&
           c.flip = flip;
           p.ghost_copies.push_back(c);
         }
+    for (const GhostCopy& c : p.ghost_copies) {
+      if (!p.ghost_runs.empty()) {
+        GhostRun& r = p.ghost_runs.back();
+        if (r.source_patch == c.source_patch && r.flip == c.flip && r.destination + r.length == c.destination &&
+            r.source + r.length == c.source) {
+          ++r.length;
+          continue;
+        }
+      }
+      p.ghost_runs.push_back(GhostRun{c.destination, c.source, c.source_patch, 1, c.flip});
+    }
   }
   return d;
 }

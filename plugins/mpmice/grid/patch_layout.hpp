@@ -24,6 +24,18 @@ struct GhostCopy {
   std::uint8_t flip = 0;          // bit a set: velocity component a changes sign (reflection across axis a)
 };
 
+// The same copies merged into runs along x: `length` consecutive ghost cells from as many
+// consecutive source cells of one patch with one flip (a row of ghosts between patches is one run;
+// a reflection across x, whose source runs backwards, gives runs of one). The ghost fills copy
+// runs, with no per-cell lookup.
+struct GhostRun {
+  std::int64_t destination = 0;
+  std::int64_t source = 0;
+  std::int32_t source_patch = 0;
+  std::int32_t length = 0;
+  std::uint8_t flip = 0;
+};
+
 struct PatchLayout {
   std::array<int, 3> first{0, 0, 0};   // global index of the first interior cell per axis
   std::array<int, 3> cells{1, 1, 1};   // interior cells per axis
@@ -33,6 +45,7 @@ struct PatchLayout {
   std::int64_t origin = 0;             // local index of interior cell (0, 0, 0)
   std::int64_t size = 1;               // cells including ghosts
   std::vector<GhostCopy> ghost_copies;
+  std::vector<GhostRun> ghost_runs;    // ghost_copies merged into runs (same cells, same order)
 
   std::int64_t local(int i, int j, int k) const { return origin + i * stride[0] + j * stride[1] + k * stride[2]; }
   std::int64_t interior_count() const { return std::int64_t(cells[0]) * cells[1] * cells[2]; }

@@ -400,88 +400,75 @@ namespace {
 // The most fields one fused ghost pass copies: P and 8 per material (ρ, e, ρ°, θ, c, u ×3).
 constexpr std::size_t max_ghost_fields = 1 + 8 * max_materials;
 
-// Fills the ghosts of several fields of one patch in one pass over its ghost list (one pass per
-// field cost a list traversal and the source lookups per field). `fields(q, out)` writes the data
-// pointers of patch q's fields into out, in the same order for every patch, and returns how many;
-// flip[f] is the velocity bit of field f (0 for a scalar), negated across reflecting faces.
+// One field of a fused ghost pass: its data and the velocity bit negated across reflecting faces
+// (0: a scalar), so a field list cannot pair a field with another's flip.
+struct GhostField {
+  double* data;
+  std::uint8_t flip;
+};
+constexpr std::uint8_t velocity_bit(int axis) { return std::uint8_t(1u << axis); }
+
+// Fills the ghosts of several fields of one patch in one pass over its ghost runs (one pass per
+// field cost a list traversal and the source lookups per field). `fields(q, out)` writes patch
+// q's fields into out, in the same order for every patch, and returns how many.
 template <class Fields>
-void fill_patch_ghost_fields(std::vector<PatchData>& patches, PatchData& patch, Fields fields,
-                             const std::uint8_t (&flip)[max_ghost_fields]) {
-  double* destination[max_ghost_fields];
-  double* source[max_ghost_fields];
+void fill_patch_ghost_fields(std::vector<PatchData>& patches, PatchData& patch, Fields fields) {
+  GhostField destination[max_ghost_fields];
+  GhostField source[max_ghost_fields];
   const std::size_t count = fields(patch, destination);
   std::int64_t source_patch = -1;
-  for (const GhostCopy& c : patch.layout.ghost_copies) {
-    if (c.source_patch != source_patch) {  // the list runs through one neighbour at a time
-      source_patch = c.source_patch;
+  for (const GhostRun& r : patch.layout.ghost_runs) {
+    if (r.source_patch != source_patch) {  // the runs go through one neighbour at a time
+      source_patch = r.source_patch;
       fields(patches[std::size_t(source_patch)], source);
     }
-    for (std::size_t f = 0; f < count; ++f) {
-      const double v = source[f][c.source];
-      destination[f][c.destination] = (c.flip & flip[f]) ? -v : v;
-    }
+    for (std::size_t f = 0; f < count; ++f) copy_ghost_run(r, source[f].data, destination[f].data, (r.flip & destination[f].flip) != 0);
   }
 }
 
 }  // namespace
 
 void IceSolver::Impl::fill_state_ghosts(int copy) {
-  // One parallel region and one pass over each patch's ghost list for all fields.
+  // One parallel region and one pass over each patch's ghost runs for all fields.
   const std::size_t c = std::size_t(copy);
   const std::size_t n = count();
   const int dim = dimension();
-  std::uint8_t flip[max_ghost_fields] = {};
-  {
-    std::size_t f = 1;
-    for (std::size_t m = 0; m < n; ++m) {
-      f += 5;
-      for (int a = 0; a < dim; ++a) flip[f++] = std::uint8_t(1u << a);
-    }
-  }
-  auto fields = [c, n, dim](PatchData& q, double** out) {
+  auto fields = [c, n, dim](PatchData& q, GhostField* out) {
     std::size_t f = 0;
-    out[f++] = q.pressure[c].data();
+    out[f++] = {q.pressure[c].data(), 0};
     for (std::size_t m = 0; m < n; ++m) {
       MaterialState& st = q.state[c][m];
-      out[f++] = st.bulk_density.data();
-      out[f++] = st.specific_energy.data();
-      out[f++] = st.material_density.data();
-      out[f++] = st.volume_fraction.data();
-      out[f++] = st.sound_speed.data();
-      for (int a = 0; a < dim; ++a) out[f++] = st.velocity[std::size_t(a)].data();
+      out[f++] = {st.bulk_density.data(), 0};
+      out[f++] = {st.specific_energy.data(), 0};
+      out[f++] = {st.material_density.data(), 0};
+      out[f++] = {st.volume_fraction.data(), 0};
+      out[f++] = {st.sound_speed.data(), 0};
+      for (int a = 0; a < dim; ++a) out[f++] = {st.velocity[std::size_t(a)].data(), velocity_bit(a)};
     }
     return f;
   };
   const int np = int(patches.size());
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int p = 0; p < np; ++p) fill_patch_ghost_fields(patches, patches[std::size_t(p)], fields, flip);
+  for (int p = 0; p < np; ++p) fill_patch_ghost_fields(patches, patches[std::size_t(p)], fields);
 }
 
 void IceSolver::Impl::fill_lagrangian_ghosts() {
   const std::size_t n = count();
   const int dim = dimension();
-  std::uint8_t flip[max_ghost_fields] = {};
-  {
-    std::size_t f = 0;
-    for (std::size_t m = 0; m < n; ++m) {
-      f += 3;
-      for (int a = 0; a < dim; ++a) flip[f++] = std::uint8_t(1u << a);
-    }
-  }
-  auto fields = [n, dim](PatchData& q, double** out) {
+  auto fields = [n, dim](PatchData& q, GhostField* out) {
     std::size_t f = 0;
     for (std::size_t m = 0; m < n; ++m) {
       MaterialWork& w = q.work[m];
-      out[f++] = w.lagrangian_density.data();
-      out[f++] = w.lagrangian_total_energy.data();
-      out[f++] = w.lagrangian_specific_volume.data();
-      for (int a = 0; a < dim; ++a) out[f++] = w.lagrangian_velocity[std::size_t(a)].data();
+      out[f++] = {w.lagrangian_density.data(), 0};
+      out[f++] = {w.lagrangian_total_energy.data(), 0};
+      out[f++] = {w.lagrangian_specific_volume.data(), 0};
+      for (int a = 0; a < dim; ++a) out[f++] = {w.lagrangian_velocity[std::size_t(a)].data(), velocity_bit(a)};
     }
     return f;
   };
   const int np = int(patches.size());
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int p = 0; p < np; ++p) fill_patch_ghost_fields(patches, patches[std::size_t(p)], fields, flip);
+  for (int p = 0; p < np; ++p) fill_patch_ghost_fields(patches, patches[std::size_t(p)], fields);
 }
 
 void IceSolver::Impl::equilibrate_patch(PatchData& patch, int copy, const Field& pressure_guess) {

@@ -163,15 +163,25 @@ struct IceSolver::Impl {
   void apply_energy_floor(PatchData& patch, std::size_t cell, double total_mass);
 };
 
+// One run of ghost copies (patch_layout.hpp) of one field: a plain copy, or negated (a velocity
+// component across a reflecting face). Source (interior cells) and destination (ghosts) never overlap.
+inline void copy_ghost_run(const GhostRun& run, const double* source, double* destination, bool negate) {
+  const double* from = source + run.source;
+  double* to = destination + run.destination;
+  if (negate) {
+    for (std::int32_t i = 0; i < run.length; ++i) to[i] = -from[i];
+  } else {
+    for (std::int32_t i = 0; i < run.length; ++i) to[i] = from[i];
+  }
+}
+
 // Fill one field's ghosts on one patch from the owners' interior cells.
 template <class Get>
 void fill_patch_ghosts(std::vector<PatchData>& patches, PatchData& patch, Get get, int velocity_axis) {
   const std::uint8_t bit = velocity_axis >= 0 ? std::uint8_t(1u << velocity_axis) : std::uint8_t(0);
   double* destination = get(patch).data();
-  for (const GhostCopy& c : patch.layout.ghost_copies) {
-    const double v = get(patches[std::size_t(c.source_patch)])[std::size_t(c.source)];
-    destination[c.destination] = (c.flip & bit) ? -v : v;
-  }
+  for (const GhostRun& r : patch.layout.ghost_runs)
+    copy_ghost_run(r, get(patches[std::size_t(r.source_patch)]).data(), destination, (r.flip & bit) != 0);
 }
 
 template <class Get>
