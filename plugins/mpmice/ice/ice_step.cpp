@@ -176,8 +176,8 @@ void IceSolver::Impl::dispatch(Kernel&& kernel) const {
 }
 
 void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
-  // Σρ over the whole patch (ghosts included) for the face pressure.
-  {
+  // Σρ over the whole patch (ghosts included) for the face pressure; one material reads its ρ.
+  if (count() > 1) {
     const auto& st = patch.state[std::size_t(current)];
     double* sum = patch.sum_density.data();
     const std::int64_t size = patch.layout.size;
@@ -336,7 +336,7 @@ void IceSolver::Impl::pressure_increment_kernel(PatchData& patch, double dt) {
           const double tk = sound > 0.0  // absent materials and traces (c = 0) do not compress
                                 ? step_fraction(patch, m)[c] / (ms.material_density[c] * sound * sound)
                                 : 0.0;
-          w.theta_kappa[c] = tk;
+          if constexpr (N != 1) w.theta_kappa[c] = tk;  // one material: f = 1 (lagrangian_kernel)
           sum_tk += tk;
           if (sources_on) mass_volume += w.volume[c];  // the volume the sources bring (source_model.hpp)
         }
@@ -414,12 +414,20 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
     stride[a] = std::size_t(l.stride[a]);
   }
   const double* new_p = patch.new_pressure.data();
-  const double* sum_rho = patch.sum_density.data();
+  // One material: Σρ is the material's ρ (compute_face_velocities fills sum_density only for N > 1).
+  const double* sum_rho = single ? st[0].bulk_density.data() : patch.sum_density.data();
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const double* heat = heat_exchange.data();
+  // Each face pressure is computed once, by the cell below the face (the same call with the same
+  // values as the cell above would make): carried along the row (x), kept for the next row (y)
+  // and the next plane (z); a blocked cell below computes nothing, so the cell above does.
+  double* pf_row = patch.face_pressure_row.data();
+  double* pf_plane = patch.face_pressure_plane.data();
+  const std::size_t row_cells = std::size_t(l.cells[0]);
   for (int k = 0; k < l.cells[2]; ++k)
-    for (int j = 0; j < l.cells[1]; ++j)
+    for (int j = 0; j < l.cells[1]; ++j) {
+      double pf_carry = 0.0;
       for (int i = 0; i < l.cells[0]; ++i) {
         const std::size_t c = std::size_t(l.local(i, j, k));
         if (blocked[c]) continue;
@@ -433,19 +441,27 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           if (sources_on) mass_volume += arr[m].volume[c];
         }
         double area_lo[Dim], area_hi[Dim], pf_lo[Dim], pf_hi[Dim];
+        const std::size_t plane_index = std::size_t(i) + row_cells * std::size_t(j);
         for (int a = 0; a < Dim; ++a) {
           area_lo[a] = area[a][i];
           area_hi[a] = area[a][a == 0 ? i + 1 : i];
-          pf_lo[a] = face_pressure(new_p, sum_rho, blocked, c - stride[a], c);
+          const int along = a == 0 ? i : a == 1 ? j : k;
+          const std::size_t below = c - stride[a];
+          if (along > 0 && !blocked[below]) pf_lo[a] = a == 0 ? pf_carry : a == 1 ? pf_row[i] : pf_plane[plane_index];
+          else pf_lo[a] = face_pressure(new_p, sum_rho, blocked, below, c);
           pf_hi[a] = face_pressure(new_p, sum_rho, blocked, c, c + stride[a]);
         }
+        pf_carry = pf_hi[0];
+        if constexpr (Dim > 1) pf_row[i] = pf_hi[1];
+        if constexpr (Dim > 2) pf_plane[plane_index] = pf_hi[2];
         double mass[max_materials], mom[Dim][max_materials], energy[max_materials], theta[max_materials];
         double total_mass = 0.0, correction = 0.0;
         for (std::size_t m = 0; m < n; ++m) {
           Arrays& x = arr[m];
           const double m0 = x.rho[c] * volume;
           const double th = x.fraction[c];
-          const double weight = th / sum_theta;
+          // One material: Σθ = θ, so θ/Σθ is exactly 1 unless θ is 0 or not finite (then the division's NaN).
+          const double weight = single && th != 0.0 && std::isfinite(th) ? 1.0 : th / sum_theta;
           theta[m] = th;
           double ml = m0, el = 0.0, ke = 0.0, gu = 0.0;
           if (sources_on) ml += x.mass[c];
@@ -471,7 +487,10 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           }
           work *= -dt;
           d *= dt;
-          const double f_theta = sum_tk > 0.0 ? x.theta_kappa[c] / sum_tk : 0.0;
+          // One material: Σθκ = θκ (its theta_kappa is not stored), so f = 1 where Σθκ is positive and finite.
+          double f_theta;
+          if constexpr (single) f_theta = sum_tk > 0.0 ? (std::isfinite(sum_tk) ? 1.0 : sum_tk / sum_tk) : 0.0;
+          else f_theta = sum_tk > 0.0 ? x.theta_kappa[c] / sum_tk : 0.0;
           // Total energy in flux form (conservative), and the same in the Lagrangian ICE form
           // (internal energy + p dV work of the compressibility partition + new kinetic energy),
           // which is what the exchange and the reconstruction see; the difference is added back
@@ -572,6 +591,7 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           }
         }
       }
+    }
 }
 
 // The cell-centred implicit momentum and heat exchange of one cell (brief §1.9) among the

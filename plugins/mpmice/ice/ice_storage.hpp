@@ -82,6 +82,9 @@ struct PatchData {
   Field divergence;                                  // Σ_m D_m: net material volume inflow over the step [m^3]
   Field energy_correction;                           // Σ_m (E^flux − E^L): added after advection by mass fraction
   std::vector<double> row_dp_drho, row_dp_de;        // one row of EOS derivatives (single-material path)
+  // P_f of the high y faces of the previous row and the high z faces of the previous plane (interior
+  // cells), so that the Lagrangian kernel computes each face pressure once (ice_step.cpp).
+  std::vector<double> face_pressure_row, face_pressure_plane;
   // max over interior cells, materials and axes of (c + |u_a|)/Δx_a of the state copy the last
   // step (or initialize) wrote, computed while that state is still in cache (stable_time_step).
   double signal_rate = 0.0;
