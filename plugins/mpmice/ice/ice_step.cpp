@@ -219,6 +219,12 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
       face_theta[m] = patch.work[m].face_fraction[ax].data();
     }
     const int hi[3] = {l.cells[0] + (a == 0), l.cells[1] + (a == 1), l.cells[2] + (a == 2)};
+    // 1/ρ° of the cell above a face is that of the cell below the next face along the axis: it is
+    // computed once per cell and axis and kept, in v_carry along x, per x index (y faces) or per
+    // (x, y) (z faces) in face_specific_volume, [material][i + cells_x j].
+    double* v_keep = patch.face_specific_volume.data();
+    const std::size_t plane = std::size_t(l.cells[0]) * std::size_t(l.cells[1]);
+    double v_carry[max_materials];
     for (int k = 0; k < hi[2]; ++k)
       for (int j = 0; j < hi[1]; ++j) {
         const std::int64_t row = l.local(0, j, k);
@@ -227,6 +233,17 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
         for (int i = 0; i < hi[0]; ++i) {
           const std::int64_t f = row + i;
           const std::int64_t L = f - s;
+          double v_low[max_materials], v_high[max_materials];
+          {
+            const bool kept = a == 0 ? i > 0 : a == 1 ? j > 0 : k > 0;
+            const std::size_t slot = a == 1 ? std::size_t(i) : std::size_t(i) + std::size_t(l.cells[0]) * std::size_t(j);
+            for (std::size_t m = 0; m < n; ++m) {
+              v_high[m] = 1.0 / rho_mat[m][f];
+              double& keep = a == 0 ? v_carry[m] : v_keep[m * plane + slot];
+              v_low[m] = kept ? keep : 1.0 / rho_mat[m][L];
+              keep = v_high[m];
+            }
+          }
           const int index_along = a == 0 ? i + l.first[0] : row_index;
           const bool wall = blocked[f] || blocked[L] || (index_along == 0 && reflect_lo) ||
                             (index_along == grid.cells[ax] && reflect_hi);
@@ -242,7 +259,7 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
           double ustar[max_materials], vbar[max_materials];
           for (std::size_t m = 0; m < n; ++m) {
             const double rl = rho[m][L], rr = rho[m][f];
-            const double vl = 1.0 / rho_mat[m][L], vr = 1.0 / rho_mat[m][f];
+            const double vl = v_low[m], vr = v_high[m];
             const double ul = vel[m][L], ur = vel[m][f];
             vbar[m] = 2.0 * vl * vr / (vl + vr);  // harmonic mean of the specific volumes
             ustar[m] = rl + rr > 0.0 ? (rl * ul + rr * ur) / (rl + rr) - dt * vbar[m] * dp + dt * g : 0.0;

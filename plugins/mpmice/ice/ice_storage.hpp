@@ -85,6 +85,8 @@ struct PatchData {
   // P_f of the high y faces of the previous row and the high z faces of the previous plane (interior
   // cells), so that the Lagrangian kernel computes each face pressure once (ice_step.cpp).
   std::vector<double> face_pressure_row, face_pressure_plane;
+  // 1/ρ° per material of the cells above the faces of the previous row or plane (face velocities).
+  std::vector<double> face_specific_volume;
   // max over interior cells, materials and axes of (c + |u_a|)/Δx_a of the state copy the last
   // step (or initialize) wrote, computed while that state is still in cache (stable_time_step).
   double signal_rate = 0.0;
