@@ -1,6 +1,6 @@
 // The multi-material ICE solver's throughput (plugins/mpmice/ice/ice_solver.hpp): material-cell
 // updates per second, mat_cells_per_s = cells x materials x steps / wall time, for a 2D and a 3D
-// explosion at two sizes each, with 1, 2 and 3 materials, on 1 and 2 threads. The figures, and the
+// explosion at two sizes each, with 1 to 4 materials, on 1 and 2 threads. The figures, and the
 // peers they are compared with (CloverLeaf, STREAM), are in docs/performance.md ("ICE solver").
 //
 // Problem: a circle (2D) or sphere (3D) of radius 0.1 m at 100 times the ambient pressure in the
@@ -8,11 +8,13 @@
 // the first steps every cell near the front does real work (shock, rarefaction, mixing), the
 // work a buried-blast run does. With 3 materials the ambient gas is air (gamma 1.4) and the
 // blob is split between two other ideal gases (gamma 1.3 in its upper half, gamma 5/3 in its
-// lower half); with 2 the whole blob is the gamma 1.3 gas. Every material is present in every
+// lower half); with 4 the lower half is split again, the gamma 5/3 gas at x >= 0 and CO2
+// (gamma 1.29) at x < 0; with 2 the whole blob is the gamma 1.3 gas. Every material is present in every
 // cell (a trace volume fraction where it is absent), as the solver stores all materials in all
 // cells, so the work per material-cell is the same everywhere and the rate measures the cost of
 // a material, not of a sparse layout. Two materials separate the multi-material path's fixed
-// cost (exchange solves, iterative equilibration) from the cost of each added material.
+// cost (exchange solves, iterative equilibration) from the cost of each added material; 2, 3
+// and 4 materials give that cost's growth with N (linear: a + b N).
 //
 // Each benchmark builds and initialises its solver outside the timing, then advances
 // kWarmupSteps steps untimed (first touch of the step's arrays), then times a fixed number of
@@ -72,11 +74,14 @@ struct Gas {
   double cv;  // [J/(kg K)] = R / (gamma - 1)
 };
 // Air: gamma 1.4, R = 287.05 J/(kg K) (US Standard Atmosphere 1976); a products-like gas, gamma
-// 1.3; helium-like monatomic gas, gamma 5/3, R = 2077 J/(kg K) (NIST). The values only set sound
-// speeds and so the time step; the cost per step does not depend on them.
-constexpr std::array<Gas, 3> kGases{{{"air", 1.4, 287.05 / 0.4},
+// 1.3; helium-like monatomic gas, gamma 5/3, R = 2077 J/(kg K) (NIST); CO2 near 300 K, gamma
+// 1.288 (cp 37.2 J/(mol K), NIST Chemistry WebBook; cv = cp - R = 28.9), R = 8.314462/0.04401 =
+// 188.92 J/(kg K). The values only set sound speeds and so the time step; the cost per step does not
+// depend on them.
+constexpr std::array<Gas, 4> kGases{{{"air", 1.4, 287.05 / 0.4},
                                      {"products", 1.3, 287.05 / 0.3},
-                                     {"helium", 5.0 / 3.0, 2077.0 / (2.0 / 3.0)}}};
+                                     {"helium", 5.0 / 3.0, 2077.0 / (2.0 / 3.0)},
+                                     {"co2", 1.288, 188.92 / 0.288}}};
 
 std::shared_ptr<bcf::mpmice::IdealGas> ideal_gas(const Gas& gas, double reference_density) {
   auto eos = std::make_shared<bcf::mpmice::IdealGas>();
@@ -100,7 +105,8 @@ bcf::mpmice::GridGeometry box(int dimension, int cells_per_axis) {
 }
 
 // Which material fills a cell: 0 ambient; with 3 materials 1 the upper half of the blob, 2 the
-// lower half; with 2 materials 1 the whole blob; with 1 the blob is the ambient gas at the blob
+// lower half; with 4 materials 1 the upper half, 2 the lower right quarter, 3 the lower left
+// quarter; with 2 materials 1 the whole blob; with 1 the blob is the ambient gas at the blob
 // state.
 bcf::mpmice::InitialState explosion(const bcf::mpmice::GridGeometry& grid, int materials) {
   const auto n = static_cast<std::size_t>(grid.cell_count());
@@ -118,7 +124,10 @@ bcf::mpmice::InitialState explosion(const bcf::mpmice::GridGeometry& grid, int m
         const std::array<double, 3> x{grid.centre(0, i) - 0.5, grid.centre(1, j) - 0.5,
                                       grid.dimension == 3 ? grid.centre(2, k) - 0.5 : 0.0};
         const bool in_blob = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < kBlobRadius * kBlobRadius;
-        const int owner = !in_blob || materials == 1 ? 0 : materials == 2 || x[1] >= 0.0 ? 1 : 2;
+        const int owner = !in_blob || materials == 1 ? 0
+                          : materials == 2 || x[1] >= 0.0 ? 1
+                          : materials == 4 && x[0] < 0.0  ? 3
+                                                          : 2;
         const double p = in_blob ? kBlobPressure : kAmbientPressure;
         const double rho = in_blob ? kBlobDensity : kAmbientDensity;
         const auto c = static_cast<std::size_t>(grid.index(i, j, k));
@@ -229,7 +238,7 @@ void register_all() {
   // Small (65 536 and 262 144 cells: state of tens of MB) and large (1 048 576 and 2 097 152
   // cells: hundreds of MB per material, like CloverLeaf's 960^2 benchmark deck).
   for (const Size size : {Size{2, 256}, Size{2, 1024}, Size{3, 64}, Size{3, 128}})
-    for (const int materials : {1, 2, 3})
+    for (const int materials : {1, 2, 3, 4})
       for (const int threads : {1, 2})
         // corners: IceOptions::corner_transport (2D only; off by default).
         for (const int corners : {0, 1}) {

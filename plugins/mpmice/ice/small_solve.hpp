@@ -2,16 +2,28 @@
 // Gaussian elimination with partial pivoting for the small dense N×N systems of the exchange
 // (N <= 8 materials; brief §1.3 and §1.9), in place, on stack arrays. Several right-hand sides
 // share one matrix.
+//
+// The exchange matrices are diagonally dominant (mass or heat capacity plus the sum of the pair
+// coefficients on the diagonal), so in exact arithmetic the pivot search never swaps; it is kept
+// because with K = 1e15 the dominance margin is ~1e-9 of the diagonal and rounding could, in
+// principle, erase it. Sizes 2, 3 and 4 are unrolled at compile time (the per-face and per-cell
+// solves of 2-4 materials ran as run-time loops, not inlined, ~7 % of a 3-material step); they do
+// the same operations in the same order as the general loop, so the results are bitwise the same.
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 namespace bcf::mpmice {
 
-// Solves A x = b_r for r < rhs_count; A is n×n row-major (destroyed), b is [rhs][n] with stride
-// `max_n` (overwritten by x). Returns false on a zero pivot.
-template <std::size_t max_n>
-bool solve_small(std::size_t n, double (&a)[max_n * max_n], double (&b)[3][max_n], std::size_t rhs_count) {
+namespace small_solve_detail {
+
+// The elimination for n rows; `Count` is std::size_t (run time) or an integral_constant (the
+// loops then have constant trip counts and unroll).
+template <std::size_t max_n, class Count>
+[[gnu::always_inline]] inline bool eliminate(Count count, double (&a)[max_n * max_n], double (&b)[3][max_n],
+                                             std::size_t rhs_count) {
+  const std::size_t n = count;
   for (std::size_t col = 0; col < n; ++col) {
     std::size_t pivot = col;
     for (std::size_t r = col + 1; r < n; ++r)
@@ -25,7 +37,9 @@ bool solve_small(std::size_t n, double (&a)[max_n * max_n], double (&b)[3][max_n
     for (std::size_t r = col + 1; r < n; ++r) {
       const double f = a[r * max_n + col] * inv;
       if (f == 0.0) continue;
-      for (std::size_t c = col; c < n; ++c) a[r * max_n + c] -= f * a[col * max_n + c];
+      // Column `col` of the rows below is not read again (the pivot search of the next columns
+      // and the back substitution look right of it), so it is not updated.
+      for (std::size_t c = col + 1; c < n; ++c) a[r * max_n + c] -= f * a[col * max_n + c];
       for (std::size_t q = 0; q < rhs_count; ++q) b[q][r] -= f * b[q][col];
     }
   }
@@ -36,6 +50,22 @@ bool solve_small(std::size_t n, double (&a)[max_n * max_n], double (&b)[3][max_n
       b[q][r] = s / a[r * max_n + r];
     }
   return true;
+}
+
+}  // namespace small_solve_detail
+
+// Solves A x = b_r for r < rhs_count; A is n×n row-major (destroyed), b is [rhs][n] with stride
+// `max_n` (overwritten by x). Returns false on a zero pivot.
+template <std::size_t max_n>
+bool solve_small(std::size_t n, double (&a)[max_n * max_n], double (&b)[3][max_n], std::size_t rhs_count) {
+  using small_solve_detail::eliminate;
+  if constexpr (max_n >= 2)
+    if (n == 2) return eliminate<max_n>(std::integral_constant<std::size_t, 2>{}, a, b, rhs_count);
+  if constexpr (max_n >= 3)
+    if (n == 3) return eliminate<max_n>(std::integral_constant<std::size_t, 3>{}, a, b, rhs_count);
+  if constexpr (max_n >= 4)
+    if (n == 4) return eliminate<max_n>(std::integral_constant<std::size_t, 4>{}, a, b, rhs_count);
+  return eliminate<max_n>(n, a, b, rhs_count);
 }
 
 }  // namespace bcf::mpmice
