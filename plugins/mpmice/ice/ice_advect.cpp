@@ -219,7 +219,7 @@ inline Pair limited_difference_pair(Pair a, Pair b) {
 // face_normal_flux<Dim, true, false> for faces t and t + 1 of a chunk starting at cell index
 // base, into the chunk's receiver (in) and donor-side (out) buffers.
 template <int Dim>
-inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface, const double* area, std::int64_t base, int t,
+[[gnu::always_inline]] inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface, const double* area, std::int64_t base, int t,
                         std::int64_t s, double dt, double dx, double (&in)[3 + Dim][row_chunk + 1],
                         double (&out)[3 + Dim][row_chunk + 1]) {
   constexpr int Q = 3 + Dim;
@@ -257,73 +257,102 @@ inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface
   }
 }
 
+// One row of faces normal to axis a (the low faces of the cells of row (j, k), j = ny or k = nz:
+// the high faces of the last row or plane), their fluxes added to the cells above and taken from
+// the cells below where those are the patch's.
+template <int Dim>
+struct FaceRows {
+  static constexpr int Q = 3 + Dim;  // mass, energy, m v, momentum
+  const PatchLayout& l;
+  const double* src[Q];
+  double* dst[Q];
+  LagrangianValues<Dim> values;
+  const double* uface[Dim];
+  const double* area[Dim];  // by interior x index
+  double dx[Dim];
+  double dt;
+
+  void operator()(int a, int j, int k) const {
+    const std::size_t ax = std::size_t(a);
+    const std::int64_t sa = l.stride[ax];
+    const int nx = l.cells[0];
+    const std::int64_t row = l.local(0, j, k);
+    const int along = a == 0 ? 1 : a == 1 ? j : k;
+    const bool receiver_inside = a == 0 || along < l.cells[ax], left_inside = a == 0 || along > 0;
+    for (int i0 = 0; i0 < nx; i0 += row_chunk) {
+      const int cells = std::min(row_chunk, nx - i0);
+      const int faces = cells + (a == 0);  // along x the chunk's cells need their high faces too
+      const std::int64_t base = row + i0;
+      double in[Q][row_chunk + 1], out[Q][row_chunk + 1];
+      int paired = 0;
+      for (; paired + 1 < faces; paired += 2) pair_fluxes<Dim>(src, uface[a], area[a] + i0, base, paired, sa, dt, dx[a], in, out);
+      for (int t = paired; t < faces; ++t) {
+        // The odd face: the scalar form (the same operations).
+        FaceFlux<Dim> F;
+        const bool crossing =
+            face_normal_flux<Dim, true, false>(values, nullptr, base + t, sa, uface[a][base + t], area[a][i0 + t], dt, dx[a], F);
+        double v[Q] = {F.mass, F.energy, F.volume};
+        for (int b = 0; b < Dim; ++b) v[3 + b] = F.momentum[b];
+        for (int c = 0; c < Q; ++c) {
+          in[c][t] = crossing ? v[c] : -0.0;
+          out[c][t] = crossing ? v[c] : 0.0;
+        }
+      }
+      if (a == 0) {
+        // Cell i gets its low face's flux, then loses its high face's (face order).
+        for (int q = 0; q < Q; ++q) {
+          double* x = dst[q] + base;
+          for (int t = 0; t < cells; ++t) x[t] = (x[t] + in[q][t]) - out[q][t + 1];
+        }
+        continue;
+      }
+      if (receiver_inside)
+        for (int q = 0; q < Q; ++q) {
+          double* x = dst[q] + base;
+          for (int t = 0; t < cells; ++t) x[t] += in[q][t];
+        }
+      if (left_inside)
+        for (int q = 0; q < Q; ++q) {
+          double* x = dst[q] + base - sa;
+          for (int t = 0; t < cells; ++t) x[t] -= out[q][t];
+        }
+    }
+  }
+};
+
+// The face rows in one sweep over the patch instead of one per axis, so that a row's conserved
+// values are still in cache for the next axis. Every cell still receives its fluxes in the order
+// of the per-axis loops (x low, x high, y low, y high, z low, z high): row (j, k) takes its x
+// faces, then its low y face; its high y face comes with row j + 1; the z faces of plane k come
+// after all its rows, and plane k's high z faces with plane k + 1.
 template <int Dim>
 void advect_face_normal_rows(const IceSolver::Impl& s, PatchData& patch, double dt) {
-  constexpr int Q = 3 + Dim;  // mass, energy, m v, momentum
   const PatchLayout& l = patch.layout;
-  const int nx = l.cells[0];
+  const int ny = l.cells[1], nz = l.cells[2];
   for (std::size_t m = 0; m < s.count(); ++m) {
     MaterialWork& w = patch.work[m];
-    const double* src[Q];
-    double* dst[Q];
-    src[0] = w.lagrangian_density.data(), src[1] = w.lagrangian_total_energy.data(), src[2] = w.lagrangian_specific_volume.data();
-    dst[0] = w.mass.data(), dst[1] = w.total_energy.data(), dst[2] = w.volume.data();
-    LagrangianValues<Dim> values{src[0], src[1], src[2], {}};
+    FaceRows<Dim> rows{l, {}, {}, {}, {}, {}, {}, dt};
+    rows.src[0] = w.lagrangian_density.data(), rows.src[1] = w.lagrangian_total_energy.data();
+    rows.src[2] = w.lagrangian_specific_volume.data();
+    rows.dst[0] = w.mass.data(), rows.dst[1] = w.total_energy.data(), rows.dst[2] = w.volume.data();
+    rows.values = {rows.src[0], rows.src[1], rows.src[2], {}};
     for (int b = 0; b < Dim; ++b) {
-      src[3 + b] = w.lagrangian_velocity[std::size_t(b)].data();
-      dst[3 + b] = w.momentum[std::size_t(b)].data();
-      values.vel[b] = src[3 + b];
+      const std::size_t bx = std::size_t(b);
+      rows.src[3 + b] = w.lagrangian_velocity[bx].data();
+      rows.dst[3 + b] = w.momentum[bx].data();
+      rows.values.vel[b] = rows.src[3 + b];
+      rows.uface[b] = w.face_velocity[bx].data();
+      rows.area[b] = patch.face_area[bx].data() + l.ghosts[0];
+      rows.dx[b] = s.grid.spacing[bx];
     }
-    for (int a = 0; a < Dim; ++a) {
-      const std::size_t ax = std::size_t(a);
-      const std::int64_t sa = l.stride[ax];
-      const double dx = s.grid.spacing[ax];
-      const double* uface = w.face_velocity[ax].data();
-      const double* area = patch.face_area[ax].data() + l.ghosts[0];  // by interior x index
-      const int hi_j = l.cells[1] + (a == 1), hi_k = l.cells[2] + (a == 2);
-      for (int k = 0; k < hi_k; ++k)
-        for (int j = 0; j < hi_j; ++j) {
-          const std::int64_t row = l.local(0, j, k);
-          const int along = a == 0 ? 1 : a == 1 ? j : k;
-          const bool receiver_inside = a == 0 || along < l.cells[ax], left_inside = a == 0 || along > 0;
-          for (int i0 = 0; i0 < nx; i0 += row_chunk) {
-            const int cells = std::min(row_chunk, nx - i0);
-            const int faces = cells + (a == 0);  // along x the chunk's cells need their high faces too
-            const std::int64_t base = row + i0;
-            double in[Q][row_chunk + 1], out[Q][row_chunk + 1];
-            int paired = 0;
-            for (; paired + 1 < faces; paired += 2) pair_fluxes<Dim>(src, uface, area + i0, base, paired, sa, dt, dx, in, out);
-            for (int t = paired; t < faces; ++t) {
-              // The odd face: the scalar form (the same operations).
-              FaceFlux<Dim> F;
-              const bool crossing = face_normal_flux<Dim, true, false>(values, nullptr, base + t, sa, uface[base + t], area[i0 + t], dt, dx, F);
-              double v[Q] = {F.mass, F.energy, F.volume};
-              for (int b = 0; b < Dim; ++b) v[3 + b] = F.momentum[b];
-              for (int c = 0; c < Q; ++c) {
-                in[c][t] = crossing ? v[c] : -0.0;
-                out[c][t] = crossing ? v[c] : 0.0;
-              }
-            }
-            if (a == 0) {
-              // Cell i gets its low face's flux, then loses its high face's (face order).
-              for (int q = 0; q < Q; ++q) {
-                double* x = dst[q] + base;
-                for (int t = 0; t < cells; ++t) x[t] = (x[t] + in[q][t]) - out[q][t + 1];
-              }
-              continue;
-            }
-            if (receiver_inside)
-              for (int q = 0; q < Q; ++q) {
-                double* x = dst[q] + base;
-                for (int t = 0; t < cells; ++t) x[t] += in[q][t];
-              }
-            if (left_inside)
-              for (int q = 0; q < Q; ++q) {
-                double* x = dst[q] + base - sa;
-                for (int t = 0; t < cells; ++t) x[t] -= out[q][t];
-              }
-          }
+    for (int k = 0; k <= (Dim == 3 ? nz : 0); ++k) {
+      if (k < nz)
+        for (int j = 0; j <= (Dim >= 2 ? ny : 0); ++j) {
+          if (j < ny) rows(0, j, k);
+          if (Dim >= 2) rows(1, j, k);
         }
+      if (Dim == 3)
+        for (int j = 0; j < ny; ++j) rows(2, j, k);
     }
   }
 }
