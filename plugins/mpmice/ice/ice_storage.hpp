@@ -149,8 +149,8 @@ struct IceSolver::Impl {
   void compute_pressure_increment(PatchData& patch, double dt);
   void compute_lagrangian(PatchData& patch, double dt);
   // The kernels behind them, instantiated per dimension and material count (ice_step.cpp):
-  // `dispatch` calls kernel(integral_constant<int, Dim>, integral_constant<int, N>) with N = 1, 2,
-  // 3, or 0 for any other count (read at run time).
+  // `dispatch` calls kernel(integral_constant<int, Dim>, integral_constant<int, N>) with N = 1 to
+  // 4, or 0 for any other count (read at run time).
   template <class Kernel>
   void dispatch(Kernel&& kernel) const;
   template <int Dim, int N>
