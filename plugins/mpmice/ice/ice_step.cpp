@@ -626,83 +626,96 @@ void IceSolver::Impl::exchange_cell(const double* mass, double (&mom)[Dim][max_m
   for (std::size_t m = 0; m < n; ++m)
     if (mass[m] > trace_mass_fraction * total_mass) idx[present++] = m;
   if (present < 2) return;
-  {
+  // The exchange among `count` materials: a std::size_t, or for 2-4 an integral_constant, so that
+  // the common counts run with constant trip counts (unrolled, the solves inlined). The same
+  // operations in the same order either way (bitwise the same results).
+  auto exchange_among = [&](auto count) {
+    const std::size_t p = count;
+    {
+      double A[size * size];
+      double b[3][size];
+      double coef[size * size];
+      for (std::size_t r = 0; r < p; ++r) {
+        double diag = mass[idx[r]];
+        for (std::size_t q = 0; q < p; ++q) {
+          if (q == r) continue;
+          const double cf = dt * volume * theta[idx[r]] * theta[idx[q]] * exchange[idx[r] * n + idx[q]];
+          coef[r * size + q] = cf;
+          A[r * size + q] = -cf;
+          diag += cf;
+        }
+        A[r * size + r] = diag;
+        for (int a = 0; a < Dim; ++a) b[a][r] = mom[a][idx[r]];  // m u
+      }
+      if (solve_small<size>(count, A, b, std::size_t(Dim))) {
+        // b now holds the exchanged velocities u'.
+        double ke_change[size];
+        double sum_ke = 0.0;
+        double new_mom[Dim][size];
+        for (std::size_t r = 0; r < p; ++r)
+          for (int a = 0; a < Dim; ++a) new_mom[a][r] = mom[a][idx[r]];
+        for (std::size_t r = 0; r < p; ++r)
+          for (std::size_t q = r + 1; q < p; ++q) {
+            const double cf = coef[r * size + q];
+            if (cf == 0.0) continue;
+            for (int a = 0; a < Dim; ++a) {
+              const double impulse = cf * (b[a][q] - b[a][r]);
+              new_mom[a][r] += impulse;
+              new_mom[a][q] -= impulse;
+            }
+          }
+        for (std::size_t r = 0; r < p; ++r) {
+          const std::size_t m = idx[r];
+          double before = 0.0, after = 0.0;
+          for (int a = 0; a < Dim; ++a) {
+            before += mom[a][m] * mom[a][m];
+            after += new_mom[a][r] * new_mom[a][r];
+            mom[a][m] = new_mom[a][r];
+          }
+          ke_change[r] = 0.5 * (after - before) / mass[m];
+          sum_ke += ke_change[r];
+        }
+        // The kinetic energy removed goes to internal energy by mass fraction.
+        for (std::size_t r = 0; r < p; ++r) energy[idx[r]] += ke_change[r] - (mass[idx[r]] / total_mass) * sum_ke;
+      }
+    }
+    if (!heat) return;
     double A[size * size];
     double b[3][size];
     double coef[size * size];
-    for (std::size_t r = 0; r < present; ++r) {
-      double diag = mass[idx[r]];
-      for (std::size_t q = 0; q < present; ++q) {
+    for (std::size_t r = 0; r < p; ++r) {
+      const std::size_t m = idx[r];
+      double u2 = 0.0;
+      for (int a = 0; a < Dim; ++a) u2 += mom[a][m] * mom[a][m];
+      const double e = energy[m] / mass[m] - 0.5 * u2 / (mass[m] * mass[m]);
+      const double heat_capacity = mass[m] * materials[m].specific_heat;
+      double diag = heat_capacity;
+      for (std::size_t q = 0; q < p; ++q) {
         if (q == r) continue;
-        const double cf = dt * volume * theta[idx[r]] * theta[idx[q]] * exchange[idx[r] * n + idx[q]];
+        const double cf = dt * volume * theta[m] * theta[idx[q]] * heat[m * n + idx[q]];
         coef[r * size + q] = cf;
         A[r * size + q] = -cf;
         diag += cf;
       }
       A[r * size + r] = diag;
-      for (int a = 0; a < Dim; ++a) b[a][r] = mom[a][idx[r]];  // m u
+      b[0][r] = heat_capacity * ((e - materials[m].cold_energy) / materials[m].specific_heat);
     }
-    if (solve_small<size>(present, A, b, std::size_t(Dim))) {
-      // b now holds the exchanged velocities u'.
-      double ke_change[size];
-      double sum_ke = 0.0;
-      double new_mom[Dim][size];
-      for (std::size_t r = 0; r < present; ++r)
-        for (int a = 0; a < Dim; ++a) new_mom[a][r] = mom[a][idx[r]];
-      for (std::size_t r = 0; r < present; ++r)
-        for (std::size_t q = r + 1; q < present; ++q) {
-          const double cf = coef[r * size + q];
-          if (cf == 0.0) continue;
-          for (int a = 0; a < Dim; ++a) {
-            const double impulse = cf * (b[a][q] - b[a][r]);
-            new_mom[a][r] += impulse;
-            new_mom[a][q] -= impulse;
-          }
+    if (solve_small<size>(count, A, b, 1)) {
+      for (std::size_t r = 0; r < p; ++r)
+        for (std::size_t q = r + 1; q < p; ++q) {
+          const double q_heat = coef[r * size + q] * (b[0][q] - b[0][r]);
+          energy[idx[r]] += q_heat;
+          energy[idx[q]] -= q_heat;
         }
-      for (std::size_t r = 0; r < present; ++r) {
-        const std::size_t m = idx[r];
-        double before = 0.0, after = 0.0;
-        for (int a = 0; a < Dim; ++a) {
-          before += mom[a][m] * mom[a][m];
-          after += new_mom[a][r] * new_mom[a][r];
-          mom[a][m] = new_mom[a][r];
-        }
-        ke_change[r] = 0.5 * (after - before) / mass[m];
-        sum_ke += ke_change[r];
-      }
-      // The kinetic energy removed goes to internal energy by mass fraction.
-      for (std::size_t r = 0; r < present; ++r) energy[idx[r]] += ke_change[r] - (mass[idx[r]] / total_mass) * sum_ke;
     }
-  }
-  if (!heat) return;
-  double A[size * size];
-  double b[3][size];
-  double coef[size * size];
-  for (std::size_t r = 0; r < present; ++r) {
-    const std::size_t m = idx[r];
-    double u2 = 0.0;
-    for (int a = 0; a < Dim; ++a) u2 += mom[a][m] * mom[a][m];
-    const double e = energy[m] / mass[m] - 0.5 * u2 / (mass[m] * mass[m]);
-    const double heat_capacity = mass[m] * materials[m].specific_heat;
-    double diag = heat_capacity;
-    for (std::size_t q = 0; q < present; ++q) {
-      if (q == r) continue;
-      const double cf = dt * volume * theta[m] * theta[idx[q]] * heat[m * n + idx[q]];
-      coef[r * size + q] = cf;
-      A[r * size + q] = -cf;
-      diag += cf;
-    }
-    A[r * size + r] = diag;
-    b[0][r] = heat_capacity * ((e - materials[m].cold_energy) / materials[m].specific_heat);
-  }
-  if (solve_small<size>(present, A, b, 1)) {
-    for (std::size_t r = 0; r < present; ++r)
-      for (std::size_t q = r + 1; q < present; ++q) {
-        const double q_heat = coef[r * size + q] * (b[0][q] - b[0][r]);
-        energy[idx[r]] += q_heat;
-        energy[idx[q]] -= q_heat;
-      }
-  }
+  };
+  if constexpr (size >= 2)
+    if (present == 2) return exchange_among(std::integral_constant<std::size_t, 2>{});
+  if constexpr (size >= 3)
+    if (present == 3) return exchange_among(std::integral_constant<std::size_t, 3>{});
+  if constexpr (size >= 4)
+    if (present == 4) return exchange_among(std::integral_constant<std::size_t, 4>{});
+  exchange_among(present);
 }
 
 void IceSolver::advance(double dt) {

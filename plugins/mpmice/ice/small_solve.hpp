@@ -68,4 +68,12 @@ bool solve_small(std::size_t n, double (&a)[max_n * max_n], double (&b)[3][max_n
   return eliminate<max_n>(n, a, b, rhs_count);
 }
 
+// The same for a size known at compile time (a caller that has already branched on it).
+template <std::size_t max_n, std::size_t n>
+inline bool solve_small(std::integral_constant<std::size_t, n> size, double (&a)[max_n * max_n], double (&b)[3][max_n],
+                        std::size_t rhs_count) {
+  static_assert(n <= max_n);
+  return small_solve_detail::eliminate<max_n>(size, a, b, rhs_count);
+}
+
 }  // namespace bcf::mpmice
