@@ -366,8 +366,8 @@ void IceSolver::Impl::pressure_increment_kernel(PatchData& patch, double dt) {
 
 // The face pressure (step 4, §1.6) between cells L (low) and R = L + stride (high):
 // P_f = P_L + (P_R − P_L) ρ_L/(ρ_L + ρ_R), or the open side's pressure next to a blocked cell.
-// The Lagrangian kernel evaluates it for both faces of a cell where it needs them (each face
-// twice, from the same values, so both cells see the same P_f) instead of storing a face array.
+// The Lagrangian kernel evaluates it once per face, in the cell below the face, and hands it to
+// the cell above (along the row, per row, per plane) instead of storing a face array.
 static inline double face_pressure(const double* p, const double* rho, const std::uint8_t* blocked, std::size_t L, std::size_t R) {
   if (blocked[L] || blocked[R]) return blocked[L] ? (blocked[R] ? 0.0 : p[R]) : p[L];
   return p[L] + (p[R] - p[L]) * (rho[L] / (rho[L] + rho[R]));
