@@ -45,7 +45,27 @@ struct TubeResult {
   double shock_lag = 0;      // (x_exact − x_shock) / (x_exact − x0): > 0 slow
   double energy_change = 0;  // (E_end − E_0) / E_0
   std::int64_t steps = 0;
+  // Σ|ρ − ρ_exact| Δx / (ρ_L L) split by where the cell lies (region_of): the rarefaction fan
+  // with 4 cells either side, the contact and the shock ± 4 cells, the still plateaus the rest.
+  double region[4] = {0, 0, 0, 0};
 };
+
+enum Region { fan = 0, contact = 1, shock = 2, plateau = 3 };
+constexpr const char* region_name[4] = {"rarefaction", "contact", "shock", "plateaus"};
+
+// Which part of the exact wave pattern a cell centre x belongs to (4 cells = the width over which
+// a limited second-order scheme smears a discontinuity or a kink).
+Region region_of(double x, double dx, const bcf::exact::RiemannSolution& exact, const RiemannProblem& p, double x_shock) {
+  const double t = p.end_time, gamma = p.left_gas.gamma;
+  const double head = p.x0 - std::sqrt(gamma * p.left.pressure / p.left.density) * t;
+  const double tail = p.x0 + (exact.star_velocity() - std::sqrt(gamma * exact.star_pressure() / exact.star_density_left())) * t;
+  const double x_contact = p.x0 + exact.star_velocity() * t;
+  const double band = 4.0 * dx;
+  if (x > head - band && x < tail + band) return fan;
+  if (std::abs(x - x_contact) < band) return contact;
+  if (std::abs(x - x_shock) < band) return shock;
+  return plateau;
+}
 
 // The exact shock speed of the right-moving shock from the star state (Rankine–Hugoniot, mass):
 // S = (ρ*_R u* − ρ_R u_R) / (ρ*_R − ρ_R).
@@ -71,9 +91,12 @@ TubeResult run_tube(double cfl, int advection_order = 2) {
   double error = 0, norm = 0;
   const double rho_mid = 0.5 * (exact.star_density_right() + problem.right.density);
   double shock = 0;
+  const double x_shock = exact_shock_position(exact, problem);
   for (std::size_t i = 0; i < run.x.size(); ++i) {
     const double rho_exact = exact.sample((run.x[i] - problem.x0) / problem.end_time).density;
     error += std::abs(run.density[i] - rho_exact);
+    r.region[region_of(run.x[i], dx, exact, problem, x_shock)] +=
+        std::abs(run.density[i] - rho_exact) * dx / (problem.left.density * problem.length);
     norm += rho_exact;
     // The shock: where the density falls through the mid value between the post-shock and the
     // right state (linear between the two cells around it), the rightmost such crossing.
@@ -83,12 +106,14 @@ TubeResult run_tube(double cfl, int advection_order = 2) {
   r.relative_l1 = error / norm;
   r.l1_cell_average_over_left = l1_errors(run, exact, problem.x0, problem.end_time).density / problem.left.density;
   r.l1_over_left = error * dx / (problem.left.density * problem.length);
-  const double x_shock = exact_shock_position(exact, problem);
   r.shock_lag = (x_shock - shock) / (x_shock - problem.x0);
   std::printf("Uintah tube, cfl %.2f, order %d: %lld steps, relative L1 rho %.5f (L1/rho_L %.5f, against cell averages %.5f), shock %.3f %% %s "
               "(exact at %.5f m), energy change %.2e\n",
               cfl, advection_order, static_cast<long long>(r.steps), r.relative_l1, r.l1_over_left, r.l1_cell_average_over_left,
               100.0 * std::abs(r.shock_lag), r.shock_lag >= 0 ? "slow" : "fast", x_shock, r.energy_change);
+  std::printf("  L1/rho_L by region:");
+  for (int q = 0; q < 4; ++q) std::printf(" %s %.5f", region_name[q], r.region[q]);
+  std::printf("\n");
   return r;
 }
 
