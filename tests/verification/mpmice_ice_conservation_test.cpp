@@ -25,11 +25,13 @@ struct Scale {
   double mass = 0, momentum = 0, energy = 0;
 };
 
-void run_box(int dimension, int cells, int patch, int order, bool corner_transport = true) {
+// time_centred: IceOptions::time_centred (t^{n+1/2} face velocities and forces between expanding cells).
+void run_box(int dimension, int cells, int patch, int order, bool corner_transport = true, bool time_centred = false) {
   const GridGeometry grid = test_gases::cube_grid(dimension, cells, 1.0 / cells);
   IceOptions options;
   options.advection_order = order;
   options.corner_transport = corner_transport;  // 2D: corner pieces cross patch corners too
+  options.time_centred = time_centred;
   options.cfl = 0.4;
   for (auto& b : options.boundaries) b = {BoundaryKind::periodic, BoundaryKind::periodic};
   options.patch_cells = {patch, patch, patch};
@@ -102,11 +104,25 @@ void run_box(int dimension, int cells, int patch, int order, bool corner_transpo
   EXPECT_LT(worst_momentum, 1e-12);
   EXPECT_LT(energy_error, 1e-12);
   EXPECT_GT(kinetic_change, 1e-5);
+  // Volume fractions stay bounded (each in [0, 1], as equilibrated: bound 1e-12 for round-off).
+  double lowest = 1.0, highest = 0.0;
+  for (std::size_t m = 0; m < 3; ++m) {
+    std::vector<double> theta;
+    solver.gather(CellQuantity::volume_fraction, int(m), theta);
+    for (double t : theta) lowest = std::min(lowest, t), highest = std::max(highest, t);
+  }
+  EXPECT_GE(lowest, -1e-12);
+  EXPECT_LE(highest, 1.0 + 1e-12);
 }
 
 TEST(MpmiceIceConservation, PeriodicBox2DThreeMaterialsSecondOrder) { run_box(2, 32, 16, 2); }
 TEST(MpmiceIceConservation, PeriodicBox2DThreeMaterialsFirstOrder) { run_box(2, 32, 12, 1); }
 TEST(MpmiceIceConservation, PeriodicBox2DThreeMaterialsFaceNormalFluxes) { run_box(2, 32, 16, 2, false); }
 TEST(MpmiceIceConservation, PeriodicBox3DThreeMaterials) { run_box(3, 12, 6, 2); }
+// The time-centred Lagrangian phase keeps the same round-off conservation: the face work is still
+// one number per face, whichever time level the face takes, and the choice is made alike on both
+// sides of a patch boundary.
+TEST(MpmiceIceConservation, PeriodicBox2DThreeMaterialsTimeCentred) { run_box(2, 32, 16, 2, false, true); }
+TEST(MpmiceIceConservation, PeriodicBox3DThreeMaterialsTimeCentred) { run_box(3, 12, 6, 2, false, true); }
 
 }  // namespace

@@ -75,12 +75,14 @@ double exact_shock_position(const bcf::exact::RiemannSolution& exact, const Riem
   return p.x0 + speed * p.end_time;
 }
 
-TubeResult run_tube(double cfl, int advection_order = 2) {
+// time_centred: IceOptions::time_centred (false: Uintah's time levels, the default).
+TubeResult run_tube(double cfl, int advection_order = 2, bool time_centred = false) {
   const RiemannProblem problem = uintah_riemann_sm();
   IceOptions options;
   options.threads = 1;
   options.cfl = cfl;
   options.advection_order = advection_order;
+  options.time_centred = time_centred;
   options.boundaries[0] = {BoundaryKind::wall, BoundaryKind::wall};
   const RiemannRun run = run_riemann(problem, 250, options);
   const bcf::exact::RiemannSolution exact(problem.left_gas, problem.left, problem.right_gas, problem.right);
@@ -107,9 +109,9 @@ TubeResult run_tube(double cfl, int advection_order = 2) {
   r.l1_cell_average_over_left = l1_errors(run, exact, problem.x0, problem.end_time).density / problem.left.density;
   r.l1_over_left = error * dx / (problem.left.density * problem.length);
   r.shock_lag = (x_shock - shock) / (x_shock - problem.x0);
-  std::printf("Uintah tube, cfl %.2f, order %d: %lld steps, relative L1 rho %.5f (L1/rho_L %.5f, against cell averages %.5f), shock %.3f %% %s "
+  std::printf("Uintah tube, %s time levels, cfl %.2f, order %d: %lld steps, relative L1 rho %.5f (L1/rho_L %.5f, against cell averages %.5f), shock %.3f %% %s "
               "(exact at %.5f m), energy change %.2e\n",
-              cfl, advection_order, static_cast<long long>(r.steps), r.relative_l1, r.l1_over_left, r.l1_cell_average_over_left,
+              time_centred ? "time-centred" : "Uintah's", cfl, advection_order, static_cast<long long>(r.steps), r.relative_l1, r.l1_over_left, r.l1_cell_average_over_left,
               100.0 * std::abs(r.shock_lag), r.shock_lag >= 0 ? "slow" : "fast", x_shock, r.energy_change);
   std::printf("  L1/rho_L by region:");
   for (int q = 0; q < 4; ++q) std::printf(" %s %.5f", region_name[q], r.region[q]);
@@ -118,25 +120,29 @@ TubeResult run_tube(double cfl, int advection_order = 2) {
 }
 
 // Uintah's figures (the issue, Performance section): relative L1 ρ 0.0042, shock 1.4 % slow, 0.19 %
-// of the energy lost. Measured here (GCC 12, -O3), second order:
+// of the energy lost. Uintah's compare_Riemann.m samples the exact solution at the cell centres; of
+// the two normalisations only Σ|e|Δx/ρ_L (the mean error over the cells, in units of the left
+// density) gives numbers of the quoted size for a scheme of ICE's kind; the relative norm
+// Σ|e|/Σρ_ex is 1.8 times larger on this tube. Measured here (GCC 12, -O3), second order, with
+// the split of Σ|e|Δx/ρ_L over the regions (region_of):
 //
-//   cfl  | steps | Σ|e|/Σρ_ex | Σ|e|Δx/ρ_L (centres) | (cell averages) | shock   | energy
-//   0.25 |  363  | 0.00824    | 0.00453              | 0.00412         | 0.38 % slow | -4e-15
-//   0.4  |  225  | 0.00926    | 0.00510              | 0.00468         | 0.33 % slow | -4e-15
-//   0.1  |  915  | 0.00751    | 0.00413              | 0.00371         | 0.43 % slow | -4e-15
-//   (0.05: 0.00405 centres, the spatial floor; first order at 0.25: 0.00869)
+//   levels        cfl  steps  Σ|e|/Σρ_ex  Σ|e|Δx/ρ_L  (cell av.)  rarefaction contact shock  plateaus  shock pos.
+//   Uintah's      0.10  915   0.00751     0.00413     0.00371     0.00198     0.00126 0.00039 0.00050   0.43 % slow
+//   Uintah's      0.25  363   0.00824     0.00453     0.00412     0.00239     0.00127 0.00037 0.00051   0.38 % slow
+//   Uintah's      0.40  225   0.00926     0.00510     0.00468     0.00290     0.00129 0.00036 0.00055   0.33 % slow
+//   time-centred  0.10  915   0.00699     0.00385     0.00343     0.00175     0.00125 0.00039 0.00046   0.39 % slow
+//   time-centred  0.25  363   0.00675     0.00372     0.00330     0.00171     0.00123 0.00037 0.00041   0.28 % slow
+//   time-centred  0.40  225   0.00683     0.00376     0.00334     0.00179     0.00124 0.00035 0.00038   0.19 % slow
+//   (energy change -4e-15 in every run; first order at 0.25: 0.00869)
 //
-// Which definition is the issue's: Uintah's compare_Riemann.m samples the exact solution at the
-// cell centres; of the two normalisations only Σ|e|Δx/ρ_L (the mean error over the cells, in
-// units of the left density) gives numbers of the quoted size for a scheme of ICE's kind (the
-// same Lagrangian-remap step, first order in time, MUSCL in space); the relative norm Σ|e|/Σρ_ex
-// is 1.8 times larger on this tube. On that reading we are 8 % above Uintah's 0.0042 at the deck's
-// cfl 0.25 (0.00453) and below it at cfl 0.1 (0.00413); the error falls with the time step
-// towards its spatial floor (0.00405), i.e. the excess is the first-order time integration of the
-// Lagrangian phase, not the reconstruction. So the test does NOT claim "not worse" at the deck's
-// cfl: it asserts the shock position and the energy against Uintah's figures at the deck's cfl,
-// the density error against Uintah's at cfl 0.1, and regression bounds (10 % above the
-// measurements, as the Sod test) at 0.25 and 0.4.
+// With Uintah's time levels the error grows with the CFL number, and all of the growth is in the
+// rarefaction (+46 % from cfl 0.1 to 0.4; contact, shock and plateaus do not move): the face
+// velocity is advanced over the full Δt with P^n and the forces use P^{n+1}, which counts the Δt²
+// terms of the Taylor expansion twice (ICE's O(Δt) pressure smoothing, docs/theory/ice.md §2),
+// smearing the rarefaction's head and tail. Time-centred (IceOptions::time_centred: t^{n+1/2} face
+// velocities and P^{n+1/2} forces between expanding cells) the error no longer depends on the CFL
+// number and is below Uintah's figure at every cfl. The option is off by default (it spreads the
+// 2D Sedov fronts, ice_solver.hpp), so Uintah's levels keep their regression bounds here.
 TEST(MpmiceIceUintahTube, AgainstUintahOnItsOwnDeck) {
   const TubeResult deck = run_tube(0.25);
   const TubeResult fast = run_tube(0.4);
@@ -155,8 +161,33 @@ TEST(MpmiceIceUintahTube, AgainstUintahOnItsOwnDeck) {
   EXPECT_LT(deck.l1_over_left, 1.1 * 0.00453);
   EXPECT_LT(fast.l1_over_left, 1.1 * 0.00510);
   EXPECT_LT(deck.relative_l1, 1.1 * 0.00824);
+  // The diagnosis: the rarefaction's error grows with the time step (measured x1.46 from cfl 0.1
+  // to 0.4; bound x1.3), the contact's does not (x1.02; bound x1.1).
+  EXPECT_GT(fast.region[fan], 1.3 * fine_step.region[fan]);
+  EXPECT_LT(fast.region[contact], 1.1 * fine_step.region[contact]);
   // First order is worse (a check that the comparison can tell the schemes apart).
   EXPECT_GT(run_tube(0.25, 1).l1_over_left, 1.5 * deck.l1_over_left);
+}
+
+// The time-centred Lagrangian phase (IceOptions::time_centred) on the same deck.
+TEST(MpmiceIceUintahTube, TimeCentredIsBelowUintahAtEveryCfl) {
+  const TubeResult deck = run_tube(0.25, 2, true);
+  const TubeResult fast = run_tube(0.4, 2, true);
+  const TubeResult fine_step = run_tube(0.1, 2, true);
+  for (const auto* r : {&deck, &fast, &fine_step}) {
+    // Energy still to round-off (the face work stays one shared number per face).
+    EXPECT_LT(std::abs(r->energy_change), 1e-12);
+    // Uintah's 0.0042 at the deck's cfl and at 0.1 and 0.4 (measured 0.00372, 0.00385, 0.00376:
+    // 8-11 % below it; the bound is Uintah's figure itself, the claim of the test).
+    EXPECT_LT(r->l1_over_left, 0.0042);
+    // The shock as above (measured 0.19-0.39 % slow; bound 0.6 %).
+    EXPECT_LT(std::abs(r->shock_lag), 0.006);
+  }
+  // Second order in time: the rarefaction's error no longer grows with the CFL number (measured
+  // x1.02 from cfl 0.1 to 0.4, against x1.46 with Uintah's levels; bound x1.1).
+  EXPECT_LT(fast.region[fan], 1.1 * fine_step.region[fan]);
+  // Better than Uintah's levels at the deck's cfl (measured 0.00372 vs 0.00453; bound 10 % below).
+  EXPECT_LT(deck.l1_over_left, 0.9 * run_tube(0.25).l1_over_left);
 }
 
 }  // namespace

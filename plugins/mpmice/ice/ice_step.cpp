@@ -19,6 +19,11 @@
 //     reactant's density brings no volume, and the next equilibration finds its pressure).
 //  4. Face pressure (§1.6): P_f = P_L + (P_R − P_L) ρ_L/(ρ_L + ρ_R), ρ = Σ_m ρ_m (the density
 //     weighted mean written so that a uniform P gives P_f = P exactly).
+//     Time levels: as written (Uintah's), u_f is advanced over the full Δt with P^n and steps 4-5
+//     use P^{n+1}; with IceOptions::time_centred, a face between two expanding cells (∇·u > 0 at
+//     t^n, cell_expands) takes Δt/2 in u*_f (pressure, gravity, face exchange) and P^{n+1/2} =
+//     (P^n + P^{n+1})/2 in P_f, and a cell all of whose faces do takes P^{n+1/2} for its own P
+//     below (second order in time; docs/theory/ice.md §3).
 //  5. Lagrangian values (§1.7, §1.8), with the weights θ̂_m = θ_m/Σθ (Σθ̂ = 1 to round-off, so the
 //     cell's total pressure force is exactly the telescoping face sum):
 //       m^L   = m + Δm_src
@@ -192,6 +197,37 @@ void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
   dispatch([&](auto dim, auto material_count) { face_velocities_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
 
+// IceOptions::time_centred: whether cell c (local x index i) expands at t^n, i.e. the divergence
+// of the mass-weighted mixture velocity, Σ_faces ±A_f ū_f with ū_f the mean of the two cells'
+// velocities, is positive. A face is time-centred only between two expanding cells: shocks form
+// only where the flow compresses, and there the face keeps Uintah's time levels, whose O(Δt)
+// pressure smoothing (the Δt² term counted twice) is the scheme's shock dissipation, as artificial
+// viscosity acts only where ∇·u < 0 (von Neumann & Richtmyer, J. Appl. Phys. 21:232, 1950;
+// Caramana, Shashkov & Whalen, JCP 144:70, 1998). From cell values only (ghosts included), so both
+// cells of a face, and both patches of a patch boundary, decide alike.
+template <int Dim, int N>
+static inline bool cell_expands(std::size_t n, const double* const* rho, const double* const (*vel)[max_materials],
+                                const double* sum_rho, const double* const* area, const std::size_t* stride, std::size_t c,
+                                int i) {
+  auto mixture = [&](int a, std::size_t x) {
+    if constexpr (N == 1) {
+      (void)n, (void)rho, (void)sum_rho;
+      return vel[a][0][x];
+    } else {
+      double mu = 0.0;
+      for (std::size_t m = 0; m < n; ++m) mu += rho[m][x] * vel[a][m][x];
+      return sum_rho[x] > 0.0 ? mu / sum_rho[x] : 0.0;
+    }
+  };
+  double flux = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    const double uc = mixture(a, c);
+    const double lo = area[a][i], hi = area[a][a == 0 ? i + 1 : i];
+    flux += hi * (uc + mixture(a, c + stride[a])) - lo * (mixture(a, c - stride[a]) + uc);
+  }
+  return flux > 0.0;
+}
+
 template <int Dim, int N>
 void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
   const PatchLayout& l = patch.layout;
@@ -202,6 +238,22 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const bool second_order = options.advection_order == 2;
+  // The interval the face velocity is predicted over: to t^{n+1/2} on time-centred faces (all of
+  // its forces, so that a hydrostatic balance stays exact), else Uintah's full step.
+  const bool time_centred = options.time_centred;
+  const double* sum_rho = patch.sum_density.data();
+  const double* rho_n[max_materials];
+  const double* vel_n[3][max_materials];
+  for (std::size_t m = 0; m < n; ++m) {
+    rho_n[m] = st[m].bulk_density.data();
+    for (std::size_t a = 0; a < 3; ++a) vel_n[a][m] = st[m].velocity[a].data();
+  }
+  const double* area_x[3];
+  std::size_t stride_n[3];
+  for (std::size_t a = 0; a < 3; ++a) {
+    area_x[a] = patch.face_area[a].data() + l.ghosts[0];
+    stride_n[a] = std::size_t(l.stride[a]);
+  }
   for (int a = 0; a < Dim; ++a) {
     const std::size_t ax = std::size_t(a);
     const std::int64_t s = l.stride[ax];
@@ -257,13 +309,18 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
           }
           // Outflow faces too: their ghosts are advanced as outgoing waves (ice_outflow.cpp).
           const double dp = (pressure[f] - pressure[L]) / dx;
+          // Time-centred between two expanding cells (local x index: i above the face, L's i - 1 on x).
+          const bool centred = time_centred &&
+                               cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, std::size_t(L), a == 0 ? i - 1 : i) &&
+                               cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, std::size_t(f), i);
+          const double dt_face = centred ? 0.5 * dt : dt;
           double ustar[max_materials], vbar[max_materials];
           for (std::size_t m = 0; m < n; ++m) {
             const double rl = rho[m][L], rr = rho[m][f];
             const double vl = v_low[m], vr = v_high[m];
             const double ul = vel[m][L], ur = vel[m][f];
             vbar[m] = 2.0 * vl * vr / (vl + vr);  // harmonic mean of the specific volumes
-            ustar[m] = rl + rr > 0.0 ? (rl * ul + rr * ur) / (rl + rr) - dt * vbar[m] * dp + dt * g : 0.0;
+            ustar[m] = rl + rr > 0.0 ? (rl * ul + rr * ur) / (rl + rr) - dt_face * vbar[m] * dp + dt_face * g : 0.0;
           }
           if (N != 1 && n > 1) {
             // Face momentum exchange (brief §1.3): weights θ̄/v̄ (face bulk density), coefficients
@@ -288,7 +345,7 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
                 double diag = w[r];
                 for (std::size_t c = 0; c < k_present; ++c) {
                   if (c == r) continue;
-                  const double coef = dt * exchange[idx[r] * n + idx[c]] * theta[r] * theta[c];
+                  const double coef = dt_face * exchange[idx[r] * n + idx[c]] * theta[r] * theta[c];
                   A[r * size + c] = -coef;
                   diag += coef;
                 }
@@ -373,6 +430,15 @@ static inline double face_pressure(const double* p, const double* rho, const std
   return p[L] + (p[R] - p[L]) * (rho[L] / (rho[L] + rho[R]));
 }
 
+// The same at P^{n+1/2} = (P^n + P^{n+1})/2 (time-centred faces, cell_expands), from the two
+// cell pressures at each end (P_f is linear in the cell pressures, so this is P_f of the mean).
+static inline double face_pressure_mid(const double* p_old, const double* p_new, const double* rho, const std::uint8_t* blocked,
+                                       std::size_t L, std::size_t R) {
+  const double pl = 0.5 * (p_old[L] + p_new[L]), pr = 0.5 * (p_old[R] + p_new[R]);
+  if (blocked[L] || blocked[R]) return blocked[L] ? (blocked[R] ? 0.0 : pr) : pl;
+  return pl + (pr - pl) * (rho[L] / (rho[L] + rho[R]));
+}
+
 void IceSolver::Impl::compute_lagrangian(PatchData& patch, double dt) {
   dispatch([&](auto dim, auto material_count) { lagrangian_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
@@ -434,6 +500,15 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   const double* new_p = patch.new_pressure.data();
   // One material: Σρ is the material's ρ (compute_face_velocities fills sum_density only for N > 1).
   const double* sum_rho = single ? st[0].bulk_density.data() : patch.sum_density.data();
+  const double* old_p = patch.pressure[cur].data();
+  const bool time_centred = options.time_centred;
+  // Bulk densities and velocities at t^n per material, for cell_expands.
+  const double* rho_n[max_materials];
+  const double* vel_n[3][max_materials];
+  for (std::size_t m = 0; m < n; ++m) {
+    rho_n[m] = arr[m].rho;
+    for (std::size_t a = 0; a < 3; ++a) vel_n[a][m] = arr[m].vel[a];
+  }
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const double* heat = heat_exchange.data();
@@ -450,7 +525,18 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         const std::size_t c = std::size_t(l.local(i, j, k));
         if (blocked[c]) continue;
         const double volume = patch.cell_volume[c];
-        const double pc = new_p[c];
+        // The face pressures of the forces and the work: P^{n+1/2} on time-centred faces, else
+        // P^{n+1}; the cell's own pressure (the r-z hoop force, the p dV partition) at P^{n+1/2}
+        // only if all its faces are, so that a uniform pressure still exerts no force.
+        bool centred_lo[Dim], centred_hi[Dim];
+        const bool expands = time_centred && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c, i);
+        bool cell_centred = expands;
+        for (int a = 0; a < Dim; ++a) {
+          centred_lo[a] = expands && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c - stride[a], a == 0 ? i - 1 : i);
+          centred_hi[a] = expands && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c + stride[a], a == 0 ? i + 1 : i);
+          cell_centred = cell_centred && centred_lo[a] && centred_hi[a];
+        }
+        const double pc = cell_centred ? 0.5 * (old_p[c] + new_p[c]) : new_p[c];
         const double sum_d = patch.divergence[c];
         const double sum_tk = patch.sum_theta_kappa[c];
         double sum_theta = 0.0, mass_volume = 0.0;
@@ -465,9 +551,13 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           area_hi[a] = area[a][a == 0 ? i + 1 : i];
           const int along = a == 0 ? i : a == 1 ? j : k;
           const std::size_t below = c - stride[a];
+          // The face below was computed by the cell below with the same time level (a face is
+          // time-centred only between two expanding cells: the same flag from either side).
           if (along > 0 && !blocked[below]) pf_lo[a] = a == 0 ? pf_carry : a == 1 ? pf_row[i] : pf_plane[plane_index];
-          else pf_lo[a] = face_pressure(new_p, sum_rho, blocked, below, c);
-          pf_hi[a] = face_pressure(new_p, sum_rho, blocked, c, c + stride[a]);
+          else pf_lo[a] = centred_lo[a] ? face_pressure_mid(old_p, new_p, sum_rho, blocked, below, c)
+                                        : face_pressure(new_p, sum_rho, blocked, below, c);
+          pf_hi[a] = centred_hi[a] ? face_pressure_mid(old_p, new_p, sum_rho, blocked, c, c + stride[a])
+                                   : face_pressure(new_p, sum_rho, blocked, c, c + stride[a]);
         }
         pf_carry = pf_hi[0];
         if constexpr (Dim > 1) pf_row[i] = pf_hi[1];
