@@ -73,6 +73,10 @@ void add_ice_ports_and_parameters(ComponentDescriptor& d, bool steppable) {
   d.parameters.push_back(spec("corner_transport", ParameterType::Boolean, "", false,
                               "2D: corner (transverse) pieces in the advection's face fluxes. Second order along "
                               "the diagonal; about twice the cost of a 2D step."));
+  d.parameters.push_back(spec("time_centred", ParameterType::Boolean, "", false,
+                              "Lagrangian phase second order in time between expanding cells (t^{n+1/2} face "
+                              "velocities, (P^n + P^{n+1})/2 forces); false: Uintah's time levels. Lowers 1D errors; "
+                              "widens the 2D Sedov axis anisotropy (docs/theory/ice.md §3)."));
   ParameterSpec threads = spec("threads", ParameterType::Integer, "", std::int64_t{0},
                                "OpenMP threads over patches (0: the solver chooses from the machine and the patch count).");
   threads.minimum = 0;
@@ -108,6 +112,7 @@ IceRunControls read_ice_controls(const ParameterSet& p, bool steppable) {
   c.advection_order = static_cast<int>(p.integer("advection_order"));
   if (c.advection_order != 1 && c.advection_order != 2) throw ParameterError("advection_order", "must be 1 or 2");
   c.corner_transport = p.boolean("corner_transport");
+  c.time_centred = p.boolean("time_centred");
   c.threads = static_cast<int>(p.integer("threads"));
   if (c.threads < 0) throw ParameterError("threads", "must be >= 0");
   c.gauge_interval = p.real("gauge_interval");

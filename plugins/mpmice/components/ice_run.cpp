@@ -47,6 +47,7 @@ IceRun::IceRun(Context& context, const IceRunControls& controls) : controls_(con
   options.cfl = controls_.cfl;
   options.advection_order = controls_.advection_order;
   options.corner_transport = controls_.corner_transport;
+  options.time_centred = controls_.time_centred;
   options.gravity = setup_.gravity;
   options.momentum_exchange = setup_.momentum_exchange;
   options.heat_exchange = setup_.heat_exchange;
