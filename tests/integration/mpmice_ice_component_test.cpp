@@ -293,22 +293,26 @@ TEST(MpmiceIceComponent, MaxStepsStopsKeepingTheOutputs) {
   EXPECT_EQ(node.output<bcf::TimeSeries>("gauges")->time.size(), 4u);  // t = 0 and each step (interval 0)
 }
 
+// The density field of a run of mpmice.Ice with the Boolean parameter `name` given as `value`, or
+// left to its default when `value` is empty.
+std::vector<double> density_with_switch(const TempDir& out, bcf::test::Overrides parameters, const std::string& name,
+                                        std::optional<bool> value, const std::string& run_name) {
+  if (value) parameters.emplace(name, *value);
+  ComponentNode node(registry(), "mpmice.Ice", parameters, out.path(), run_name);
+  node.run();
+  return array(*node.output<bcf::Field>("fields"), "density").values;
+}
+
 // The component parameter corner_transport reaches the solver: the Sedov example (to t = 1, as
 // above) with the corner pieces on differs from the default run, whose fields are bitwise those
 // of corner_transport: false (the default is off); both put the front at the equator within 1.5
 // cells of Kamm & Timmes, the bound of the test above.
 TEST(MpmiceIceComponent, CornerTransportParameterReachesTheSolver) {
   TempDir out("mpmice_corners");
-  auto run = [&](std::optional<bool> corners, const std::string& name) {
-    bcf::test::Overrides parameters{{"setup", example("sedov.setup.yaml")}, {"end_time", 1.0}, {"threads", std::int64_t{1}}};
-    if (corners) parameters.emplace("corner_transport", *corners);
-    ComponentNode node(registry(), "mpmice.Ice", parameters, out.path(), name);
-    node.run();
-    return array(*node.output<bcf::Field>("fields"), "density").values;
-  };
-  const auto by_default = run(std::nullopt, "default");
-  const auto off = run(false, "off");
-  const auto on = run(true, "on");
+  const bcf::test::Overrides sedov{{"setup", example("sedov.setup.yaml")}, {"end_time", 1.0}, {"threads", std::int64_t{1}}};
+  const auto by_default = density_with_switch(out, sedov, "corner_transport", std::nullopt, "default");
+  const auto off = density_with_switch(out, sedov, "corner_transport", false, "off");
+  const auto on = density_with_switch(out, sedov, "corner_transport", true, "on");
   ASSERT_EQ(by_default.size(), 6400u);
   EXPECT_EQ(by_default, off);
   double largest_difference = 0.0;
@@ -334,17 +338,11 @@ TEST(MpmiceIceComponent, CornerTransportParameterReachesTheSolver) {
 // mpmice_ice_uintah_tube_test, which builds the same problem through the solver API).
 TEST(MpmiceIceComponent, TimeCentredParameterReachesTheSolver) {
   TempDir out("mpmice_time_centred");
-  auto run = [&](std::optional<bool> centred, const std::string& name) {
-    bcf::test::Overrides parameters{{"setup", example("uintah_riemann_sm.setup.yaml")}, {"end_time", 0.0005},
-                                    {"cfl", 0.25}, {"threads", std::int64_t{1}}};
-    if (centred) parameters.emplace("time_centred", *centred);
-    ComponentNode node(registry(), "mpmice.Ice", parameters, out.path(), name);
-    node.run();
-    return array(*node.output<bcf::Field>("fields"), "density").values;
-  };
-  const auto by_default = run(std::nullopt, "default");
-  const auto off = run(false, "off");
-  const auto on = run(true, "on");
+  const bcf::test::Overrides tube{{"setup", example("uintah_riemann_sm.setup.yaml")}, {"end_time", 0.0005}, {"cfl", 0.25},
+                                  {"threads", std::int64_t{1}}};
+  const auto by_default = density_with_switch(out, tube, "time_centred", std::nullopt, "default");
+  const auto off = density_with_switch(out, tube, "time_centred", false, "off");
+  const auto on = density_with_switch(out, tube, "time_centred", true, "on");
   ASSERT_EQ(by_default.size(), 250u);
   EXPECT_EQ(by_default, off);
   const double rho_left = 1.1768292682926831, dx = 1.0 / 250;
