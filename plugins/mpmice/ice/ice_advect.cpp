@@ -1,30 +1,14 @@
 // The second half of the ICE step (ice_step.cpp has the equations of the whole step): the
-// advection of the Lagrangian mass, momentum, total energy and m·v with the face velocities
-// (step 7), then the conversion back to primitive values with the energy correction shared out,
-// trace repair and the conservative energy floor (step 8).
-//
-// Corner transport (2D, IceOptions::corner_transport): what crosses a face in Δt is not the slab
-// A_f |u_f| Δt of the upwind cell U alone but the donor region swept back along the local
-// velocity, a parallelogram whose ends lean with the transverse velocity. At the end where the
-// transverse velocity points into the slab, a triangle of relative volume w = ½ |v_end| Δt / Δy
-// lies in U's transverse neighbour (the corner piece); the face carries
-//   F = A_f u_f Δt [(1 − w_lo − w_hi) ρ_slab q_slab + w_lo ρ_lo q_lo + w_hi ρ_hi q_hi]
-// (the flux form of corner transport upwind: Colella, JCP 87:171, 1990; LeVeque, SIAM J. Numer.
-// Anal. 33:627, 1996, eq. 2.8 for the conservative equation with edge velocities). v_end is the
-// mean of the Lagrangian transverse velocities of U and that neighbour (cell-centred values, so the
-// two patches of a patch-boundary face compute the same flux from their ghost copies, corner
-// ghosts included). Each face's flux is still one value for both cells, so conservation is
-// unchanged; a uniform state stays uniform for any velocity field (the pieces sum to the slab);
-// the pieces carry their own cell's ρ and q (first order in the transverse direction), so the
-// flux of m q is still a mass-weighted mean of neighbouring q. Walls, symmetry planes and the
-// axis mirror the transverse velocity in the ghosts, so v_end = 0 there; a blocked neighbour
-// gives no piece.
+// advection of the Lagrangian mass, momentum, total energy and m·v with the face velocities along
+// the face normals (step 7; 2D corner transport is in ice_advect_corners.cpp), then the conversion
+// back to primitive values with the energy correction shared out, trace repair and the
+// conservative energy floor (step 8).
+#include "ice/ice_advect.hpp"
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
 #include "ice/limiter.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -33,35 +17,9 @@ namespace bcf::mpmice {
 
 namespace {
 
-// A reconstructed sample of a cell: ρ and the specific values carried with its mass (e without
-// the kinetic part).
-struct Sample {
-  double rho, e, v;
-  double u[3];
-};
-
-// Trace masses below this [kg] are flushed to zero after the advection (1e-250 kg is beyond any
-// physical amount and leaves 1/m finite; the mass dropped is invisible in double-precision sums
-// of any real problem's mass).
-constexpr double flush_mass = 1e-250;
-
-
-// The face-normal advection (no corner pieces: 1D, 3D, and 2D without corner transport), the
-// same arithmetic in the same order as the general loop in advect() below, instantiated per
-// dimension, order and whether the patch has blocked cells (none: their reads are skipped), so
-// that the axis loops unroll and a face is a straight run of loads and arithmetic.
-template <int Dim>
-struct FaceFlux {
-  double mass, energy, volume, momentum[Dim];
-};
-
-template <int Dim>
-struct LagrangianValues {
-  const double* rho;
-  const double* esp;
-  const double* vsp;
-  const double* vel[Dim];
-};
+// The face-normal advection (no corner pieces: 1D, 3D, and 2D without corner transport),
+// instantiated per dimension, order and whether the patch has blocked cells (none: their reads
+// are skipped), so that the axis loops unroll and a face is a straight run of loads and arithmetic.
 
 // The fluxes (towards +axis) through face f with face velocity uf; false when nothing crosses
 // it (no flow, or an empty donor).
@@ -70,33 +28,9 @@ inline bool face_normal_flux(const LagrangianValues<Dim>& q, const std::uint8_t*
                              double uf, double area, double dt, double dx, FaceFlux<Dim>& out) {
   if (uf == 0.0) return false;
   const std::int64_t d = uf > 0.0 ? f - s : f;
-  const double rd = q.rho[d];
-  if (!(rd > 0.0)) return false;
-  double r_slab = rd, e_slab = q.esp[d], v_slab = q.vsp[d];
-  double u_slab[Dim];
-  for (int b = 0; b < Dim; ++b) u_slab[b] = q.vel[b][d];
-  if constexpr (SecondOrder) {
-    if (!Blocked || (!blocked[d - s] && !blocked[d + s])) {
-      const double offset = 0.5 * (1.0 - std::abs(uf) * dt / dx) * (uf > 0.0 ? 1.0 : -1.0);
-      const double r_lo = q.rho[d - s], r_hi = q.rho[d + s];
-      r_slab += offset * limited_difference(rd - r_lo, r_hi - rd);
-      // Specific values: only between cells that hold this material.
-      if (r_lo > 0.0 && r_hi > 0.0) {
-        e_slab += offset * limited_difference(q.esp[d] - q.esp[d - s], q.esp[d + s] - q.esp[d]);
-        v_slab += offset * limited_difference(q.vsp[d] - q.vsp[d - s], q.vsp[d + s] - q.vsp[d]);
-        for (int b = 0; b < Dim; ++b)
-          u_slab[b] += offset * limited_difference(q.vel[b][d] - q.vel[b][d - s], q.vel[b][d + s] - q.vel[b][d]);
-      }
-    }
-  }
-  double k_slab = 0.0;
-  for (int b = 0; b < Dim; ++b) k_slab += u_slab[b] * u_slab[b];
-  e_slab += 0.5 * k_slab;
-  const double flux = r_slab * area * uf * dt;  // mass moving towards +axis
-  out.mass = flux;
-  out.energy = flux * e_slab;
-  out.volume = flux * v_slab;
-  for (int b = 0; b < Dim; ++b) out.momentum[b] = flux * u_slab[b];
+  if (!(q.rho[d] > 0.0)) return false;
+  CellValues<Dim> slope;
+  slab_flux(donor_slab<Dim, SecondOrder, Blocked>(q, blocked, d, s, uf, dt, dx, slope), area, uf, dt, out);
   return true;
 }
 
@@ -370,207 +304,12 @@ void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt, b
 }  // namespace
 
 void IceSolver::Impl::advect(PatchData& patch, double dt) {
-  const PatchLayout& l = patch.layout;
-  const std::size_t n = count();
   const int dim = dimension();
+  if (options.corner_transport && dim == 2) return advect_corner_transport(*this, patch, dt);
   const bool second_order = options.advection_order == 2;
-  const bool corner_transport = options.corner_transport && dim == 2;
-  const std::uint8_t* blocked = patch.blocked.data();
-  if (!corner_transport) {
-    const bool any_blocked = std::any_of(patch.blocked.begin(), patch.blocked.end(), [](std::uint8_t b) { return b != 0; });
-    if (dim == 1) return advect_face_normal<1>(*this, patch, dt, second_order, any_blocked);
-    if (dim == 2) return advect_face_normal<2>(*this, patch, dt, second_order, any_blocked);
-    return advect_face_normal<3>(*this, patch, dt, second_order, any_blocked);
-  }
-  for (std::size_t m = 0; m < n; ++m) {
-    MaterialWork& w = patch.work[m];
-    const double* rho = w.lagrangian_density.data();
-    const double* esp = w.lagrangian_total_energy.data();
-    const double* vsp = w.lagrangian_specific_volume.data();
-    const double* vel[3] = {w.lagrangian_velocity[0].data(), w.lagrangian_velocity[1].data(), w.lagrangian_velocity[2].data()};
-    double* mass = w.mass.data();
-    double* energy = w.total_energy.data();
-    double* volume = w.volume.data();
-    double* mom[3] = {w.momentum[0].data(), w.momentum[1].data(), w.momentum[2].data()};
-    for (int a = 0; a < dim; ++a) {
-      const std::size_t ax = std::size_t(a);
-      const std::int64_t s = l.stride[ax];
-      const double dx = grid.spacing[ax];
-      const double* uface = w.face_velocity[ax].data();
-      // The transverse axis of the corner pieces (2D only).
-      const bool corners = corner_transport;
-      const std::size_t tx = corners ? std::size_t(1 - a) : 0;
-      const std::int64_t st = corners ? l.stride[tx] : 0;
-      const double half_dt_over_dy = corners ? 0.5 * dt / grid.spacing[tx] : 0.0;
-      const double* vel_t = vel[tx];
-      // A cell's ρ and specific values at an offset (dn along this axis, dt_off along the
-      // transverse one, in cells, each at most ½) from its centre, by minmod slopes, so that the
-      // value stays within the range of the cell and its four neighbours; the specific values only
-      // between cells that hold the material, as the slab.
-      auto sample = [&](std::int64_t c, double dn, double dt_off) {
-        Sample r{rho[c], esp[c], vsp[c], {vel[0][c], vel[1][c], vel[2][c]}};
-        const std::int64_t strides[2] = {s, st};
-        const double off[2] = {dn, dt_off};
-        for (int q = 0; q < 2; ++q) {
-          const std::int64_t o = strides[q];
-          if (off[q] == 0.0 || blocked[c - o] || blocked[c + o]) continue;
-          r.rho += off[q] * minmod_difference(rho[c] - rho[c - o], rho[c + o] - rho[c]);
-          if (!(rho[c - o] > 0.0 && rho[c + o] > 0.0)) continue;
-          r.e += off[q] * minmod_difference(esp[c] - esp[c - o], esp[c + o] - esp[c]);
-          r.v += off[q] * minmod_difference(vsp[c] - vsp[c - o], vsp[c + o] - vsp[c]);
-          for (int b = 0; b < dim; ++b)
-            r.u[b] += off[q] * minmod_difference(vel[b][c] - vel[b][c - o], vel[b][c + o] - vel[b][c]);
-        }
-        return r;
-      };
-      // Holds a sample to the range of the cell's values and its four neighbours' (those that hold
-      // the material).
-      auto clamp_to_neighbours = [&](std::int64_t c, Sample& r) {
-        Sample lo{rho[c], esp[c], vsp[c], {vel[0][c], vel[1][c], vel[2][c]}}, up = lo;
-        for (std::int64_t o : {-s, s, -st, st}) {
-          const std::int64_t x = c + o;
-          if (blocked[x] || !(rho[x] > 0.0)) continue;
-          lo.rho = std::min(lo.rho, rho[x]), up.rho = std::max(up.rho, rho[x]);
-          lo.e = std::min(lo.e, esp[x]), up.e = std::max(up.e, esp[x]);
-          lo.v = std::min(lo.v, vsp[x]), up.v = std::max(up.v, vsp[x]);
-          for (int b = 0; b < dim; ++b) lo.u[b] = std::min(lo.u[b], vel[b][x]), up.u[b] = std::max(up.u[b], vel[b][x]);
-        }
-        r.rho = std::clamp(r.rho, lo.rho, up.rho);
-        r.e = std::clamp(r.e, lo.e, up.e);
-        r.v = std::clamp(r.v, lo.v, up.v);
-        for (int b = 0; b < dim; ++b) r.u[b] = std::clamp(r.u[b], lo.u[b], up.u[b]);
-      };
-      const int hi[3] = {l.cells[0] + (a == 0), l.cells[1] + (a == 1), l.cells[2] + (a == 2)};
-      for (int k = 0; k < hi[2]; ++k)
-        for (int j = 0; j < hi[1]; ++j) {
-          const int lj[3] = {0, j, k};
-          const bool row_receiver = a == 0 || lj[a] < l.cells[ax];
-          const bool row_donor_side = a == 0 || lj[a] > 0;
-          // One face's fluxes (towards +axis) into the cell above it and out of the one below,
-          // where these are this patch's.
-          auto apply = [&](std::int64_t f, int i, double flux, double flux_e, double flux_v, const std::array<double, 3>& flux_u) {
-            const bool receiver_inside = a == 0 ? i < l.cells[0] : row_receiver;
-            const bool left_inside = a == 0 ? i > 0 : row_donor_side;
-            const std::int64_t L = f - s;
-            if (receiver_inside) {
-              mass[f] += flux;
-              energy[f] += flux_e;
-              volume[f] += flux_v;
-              for (int b = 0; b < dim; ++b) mom[b][f] += flux_u[std::size_t(b)];
-            }
-            if (left_inside) {
-              mass[L] -= flux;
-              energy[L] -= flux_e;
-              volume[L] -= flux_v;
-              for (int b = 0; b < dim; ++b) mom[b][L] -= flux_u[std::size_t(b)];
-            }
-          };
-          for (int i = 0; i < hi[0]; ++i) {
-            const std::int64_t f = l.local(i, j, k);
-            const double uf = uface[f];
-            if (uf == 0.0) continue;
-            const std::int64_t d = uf > 0.0 ? f - s : f;
-            const double rd = rho[d];
-            if (!(rd > 0.0)) continue;
-            const double area = patch.area(a, i);
-            double r_slab = rd, e_slab = esp[d], v_slab = vsp[d];
-            double u_slab[3] = {vel[0][d], vel[1][d], vel[2][d]};
-            Sample slope{0.0, 0.0, 0.0, {0.0, 0.0, 0.0}};  // U's limited differences along the normal
-            if (second_order && !blocked[d - s] && !blocked[d + s]) {
-              const double offset = 0.5 * (1.0 - std::abs(uf) * dt / dx) * (uf > 0.0 ? 1.0 : -1.0);
-              slope.rho = limited_difference(rd - rho[d - s], rho[d + s] - rd);
-              r_slab += offset * slope.rho;
-              // Specific values: only between cells that hold this material.
-              if (rho[d - s] > 0.0 && rho[d + s] > 0.0) {
-                slope.e = limited_difference(esp[d] - esp[d - s], esp[d + s] - esp[d]);
-                slope.v = limited_difference(vsp[d] - vsp[d - s], vsp[d + s] - vsp[d]);
-                e_slab += offset * slope.e;
-                v_slab += offset * slope.v;
-                for (int b = 0; b < dim; ++b) {
-                  slope.u[b] = limited_difference(vel[b][d] - vel[b][d - s], vel[b][d + s] - vel[b][d]);
-                  u_slab[b] += offset * slope.u[b];
-                }
-              }
-            }
-            double w_end[2] = {0.0, 0.0};
-            const std::int64_t nb[2] = {d - st, d + st};
-            // Only where the material fills most of its upwind cell (θ_U = ρ v >= 1/2; every cell of
-            // a single material): a trace in U next to a full neighbour would otherwise send the
-            // neighbour's density through U, which the cell-centred transverse velocity does not
-            // guarantee U received through its transverse face (negative masses, measured).
-            if (corners && rd * vsp[d] >= 0.5) {
-              // Relative volumes of the corner pieces at the low and high transverse end.
-              for (int e = 0; e < 2; ++e) {
-                const double v_end = 0.5 * (vel_t[d] + vel_t[nb[e]]) * (e == 0 ? 1.0 : -1.0);
-                if (!blocked[nb[e]] && rho[nb[e]] > 0.0 && v_end > 0.0) w_end[e] = v_end * half_dt_over_dy;
-              }
-            }
-            const double pieces = w_end[0] + w_end[1];
-            if (pieces == 0.0) {
-              // Face-normal slab (bitwise the fluxes without corner transport).
-              double k_slab = 0.0;
-              for (int b = 0; b < dim; ++b) k_slab += u_slab[b] * u_slab[b];
-              e_slab += 0.5 * k_slab;
-              const double flux = r_slab * area * uf * dt;  // mass moving towards +axis
-              apply(f, i, flux, flux * e_slab, flux * v_slab, {flux * u_slab[0], flux * u_slab[1], flux * u_slab[2]});
-              continue;
-            }
-            // Corner pieces: the triangle of each neighbour nb[e] inside the donor region, and what
-            // is left of U's slab (the slab less the triangle at the far end, which the leaning
-            // region leaves out), each sampled at its centroid from its cell's slopes (exact for
-            // linear data: the flux stays second order). Offsets in cells, signed towards the face
-            // and towards the far end: a triangle's centroid lies ½ − ⅔ ν_n from its cell's centre
-            // along the normal and ½ − ⅓ ν_t = ½ − ⅔ w across (ν_t = 2 w); the rest's centroid
-            // is the slab's less the triangles', weighted by area (1 and w per unit ν_n).
-            Sample in[2], rest;
-            if (second_order) {
-              const double sign = uf > 0.0 ? 1.0 : -1.0, nu = std::abs(uf) * dt / dx;
-              const double dn_triangle = sign * (0.5 - (2.0 / 3.0) * nu);
-              double dn_rest = sign * 0.5 * (1.0 - nu), dt_rest = 0.0;
-              for (int e = 0; e < 2; ++e) {
-                if (w_end[e] == 0.0) continue;
-                const double dt_triangle = (e == 0 ? 1.0 : -1.0) * (0.5 - (2.0 / 3.0) * w_end[e]);
-                in[e] = sample(nb[e], dn_triangle, dt_triangle);
-                dn_rest -= w_end[e] * dn_triangle;
-                dt_rest -= w_end[e] * dt_triangle;
-              }
-              // The rest: the slab's own (monotonized-central) normal slopes at the rest's normal
-              // centroid, so that it tends to the slab as w -> 0, plus the minmod transverse slope;
-              // held to the range of U and its four neighbours (the two terms together may leave it).
-              const Sample across = sample(d, 0.0, dt_rest / (1.0 - pieces));
-              const double dn = dn_rest / (1.0 - pieces);
-              rest.rho = across.rho + dn * slope.rho;
-              rest.e = across.e + dn * slope.e;
-              rest.v = across.v + dn * slope.v;
-              for (int b = 0; b < 3; ++b) rest.u[b] = across.u[b] + dn * slope.u[b];
-              clamp_to_neighbours(d, rest);
-            } else {
-              rest = Sample{rd, esp[d], vsp[d], {vel[0][d], vel[1][d], vel[2][d]}};
-              for (int e = 0; e < 2; ++e)
-                if (w_end[e] != 0.0) in[e] = sample(nb[e], 0.0, 0.0);
-            }
-            const double swept = area * uf * dt;
-            double fm = (1.0 - pieces) * rest.rho;
-            double k_rest = 0.0;
-            for (int b = 0; b < dim; ++b) k_rest += rest.u[b] * rest.u[b];
-            double fe = fm * (rest.e + 0.5 * k_rest), fv = fm * rest.v;
-            double fu[3] = {fm * rest.u[0], fm * rest.u[1], fm * rest.u[2]};
-            for (int e = 0; e < 2; ++e) {
-              if (w_end[e] == 0.0) continue;
-              const Sample& q = in[e];
-              const double mass_piece = w_end[e] * q.rho;
-              double k_piece = 0.0;
-              for (int b = 0; b < dim; ++b) k_piece += q.u[b] * q.u[b];
-              fm += mass_piece;
-              fe += mass_piece * (q.e + 0.5 * k_piece);
-              fv += mass_piece * q.v;
-              for (int b = 0; b < dim; ++b) fu[b] += mass_piece * q.u[b];
-            }
-            apply(f, i, fm * swept, fe * swept, fv * swept, {fu[0] * swept, fu[1] * swept, fu[2] * swept});
-          }
-        }
-    }
-  }
+  if (dim == 1) return advect_face_normal<1>(*this, patch, dt, second_order, patch.any_blocked);
+  if (dim == 2) return advect_face_normal<2>(*this, patch, dt, second_order, patch.any_blocked);
+  return advect_face_normal<3>(*this, patch, dt, second_order, patch.any_blocked);
 }
 
 // Adds the cell's energy correction C = Σ_m (E^flux − E^L) (compute_lagrangian) back after the
@@ -654,6 +393,11 @@ void IceSolver::Impl::apply_energy_floor(PatchData& patch, std::size_t c, double
 }
 
 namespace {
+
+// Trace masses below this [kg] are flushed to zero after the advection (1e-250 kg is beyond any
+// physical amount and leaves 1/m finite; the mass dropped is invisible in double-precision sums
+// of any real problem's mass).
+constexpr double flush_mass = 1e-250;
 
 // to_primitive() for a single material in one pass over the cells: the correction is added whole
 // (weight / Σ weight and m / Σ m are both exactly 1 for one material of finite mass), there are

@@ -276,6 +276,9 @@ IceSolver::IceSolver(GridGeometry grid, std::vector<MaterialSpec> materials, Ice
       patch.cell_volume[std::size_t(c.destination)] = src.cell_volume[std::size_t(c.source)];
       patch.blocked[std::size_t(c.destination)] = src.blocked[std::size_t(c.source)];
     }
+  // Blocked cells are fixed from here on: the advection picks its kernel by this flag.
+  for (auto& patch : s.patches)
+    patch.any_blocked = std::any_of(patch.blocked.begin(), patch.blocked.end(), [](std::uint8_t b) { return b != 0; });
 }
 
 IceSolver::~IceSolver() = default;

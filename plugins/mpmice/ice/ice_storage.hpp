@@ -69,6 +69,7 @@ struct ErrorRecord {
 struct PatchData {
   PatchLayout layout;
   std::vector<std::uint8_t> blocked;                 // 1 = rigid cell (ghosts too)
+  bool any_blocked = false;                          // some cell of `blocked` is (set with it, at construction)
   std::vector<double> cell_volume;                   // V per cell (ghosts too)
   // Face areas by axis and local x index + ghosts[0] (they depend on x only: r in r-z).
   std::array<std::vector<double>, 3> face_area;

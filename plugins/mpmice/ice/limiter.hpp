@@ -1,6 +1,6 @@
 #pragma once
-// The slope limiter of the second-order reconstruction, shared by the face volume fractions
-// (ice_step.cpp) and the advection (ice_advect.cpp).
+// The slope limiters of the second-order reconstruction, shared by the face volume fractions
+// (ice_step.cpp) and the advection (ice_advect.hpp, ice_advect_corners.cpp).
 #include <algorithm>
 #include <cmath>
 
