@@ -518,11 +518,45 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   double* pf_row = patch.face_pressure_row.data();
   double* pf_plane = patch.face_pressure_plane.data();
   const std::size_t row_cells = std::size_t(l.cells[0]);
+  const std::size_t patch_size = std::size_t(l.size);
+  constexpr std::size_t prefetch_ahead = 32;
   for (int k = 0; k < l.cells[2]; ++k)
     for (int j = 0; j < l.cells[1]; ++j) {
       double pf_carry = 0.0;
       for (int i = 0; i < l.cells[0]; ++i) {
         const std::size_t c = std::size_t(l.local(i, j, k));
+        if constexpr (!single) {
+          // Several materials: some 25 arrays per material stream through this loop, more than
+          // the hardware prefetchers follow; each cache line (8 cells) is fetched ahead explicitly.
+          if ((c & 7) == 0 && c + prefetch_ahead < patch_size) {
+            const std::size_t q = c + prefetch_ahead;
+            for (std::size_t m = 0; m < n; ++m) {
+              const Arrays& x = arr[m];
+              __builtin_prefetch(x.rho + q);
+              __builtin_prefetch(x.e + q);
+              __builtin_prefetch(x.fraction + q);
+              if (x.state_fraction != x.fraction) __builtin_prefetch(x.state_fraction + q);
+              __builtin_prefetch(x.theta_kappa + q);
+              __builtin_prefetch(x.mass + q, 1);
+              __builtin_prefetch(x.total_energy + q, 1);
+              __builtin_prefetch(x.volume + q, 1);
+              __builtin_prefetch(x.lag_density + q, 1);
+              __builtin_prefetch(x.lag_energy + q, 1);
+              __builtin_prefetch(x.lag_volume + q, 1);
+              for (int a = 0; a < Dim; ++a) {
+                __builtin_prefetch(x.vel[a] + q);
+                __builtin_prefetch(x.face_u[a] + q);
+                __builtin_prefetch(x.face_theta[a] + q);
+                if (a > 0 && q + stride[a] < patch_size) {
+                  __builtin_prefetch(x.face_u[a] + q + stride[a]);
+                  __builtin_prefetch(x.face_theta[a] + q + stride[a]);
+                }
+                __builtin_prefetch(x.momentum[a] + q, 1);
+                __builtin_prefetch(x.lag_velocity[a] + q, 1);
+              }
+            }
+          }
+        }
         if (blocked[c]) continue;
         const double volume = patch.cell_volume[c];
         // The face pressures of the forces and the work: P^{n+1/2} on time-centred faces, else
