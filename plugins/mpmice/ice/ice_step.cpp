@@ -337,13 +337,16 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
               w[k_present] = th / vbar[m];
               ++k_present;
             }
-            if (k_present > 1) {
-              constexpr std::size_t size = N > 0 ? std::size_t(N) : max_materials;
+            // The solve among `count` materials: a std::size_t, or for 2-4 an integral_constant
+            // (loops unrolled, the solve inlined; the same operations in the same order).
+            constexpr std::size_t size = N > 0 ? std::size_t(N) : max_materials;
+            auto exchange_among = [&](auto count) {
+              const std::size_t p = count;
               double A[size * size];
               double b[3][size];
-              for (std::size_t r = 0; r < k_present; ++r) {
+              for (std::size_t r = 0; r < p; ++r) {
                 double diag = w[r];
-                for (std::size_t c = 0; c < k_present; ++c) {
+                for (std::size_t c = 0; c < p; ++c) {
                   if (c == r) continue;
                   const double coef = dt_face * exchange[idx[r] * n + idx[c]] * theta[r] * theta[c];
                   A[r * size + c] = -coef;
@@ -352,8 +355,14 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
                 A[r * size + r] = diag;
                 b[0][r] = w[r] * ustar[idx[r]];
               }
-              if (solve_small<size>(k_present, A, b, 1))
-                for (std::size_t r = 0; r < k_present; ++r) ustar[idx[r]] = b[0][r];
+              if (solve_small<size>(count, A, b, 1))
+                for (std::size_t r = 0; r < p; ++r) ustar[idx[r]] = b[0][r];
+            };
+            if constexpr (size >= 2 && size <= 4) {
+              if (k_present == size) exchange_among(std::integral_constant<std::size_t, size>{});
+              else if (k_present > 1) exchange_among(k_present);
+            } else if (k_present > 1) {
+              exchange_among(k_present);
             }
           }
           for (std::size_t m = 0; m < n; ++m) {
