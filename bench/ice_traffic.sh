@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# ice_traffic.sh — the memory traffic of an ICE step, measured in a simulated cache hierarchy.
+#
+# What it runs: a small driver (below, compiled against build/release's static mpmice libraries)
+# that sets up ice_bench's explosion problem (bench/ice_bench.cpp: the same grid, materials,
+# vortex and patches; the driver includes that file to share them) on one thread and advances it
+# K or K + 2 steps. Each configuration runs under valgrind's cache simulator twice per cache model
+# (K and K + 2 steps), so that the set-up and the first steps' cold misses cancel in the
+# difference: the traffic of two steady steps. Two cache models, those of this machine's cores
+# (AMD EPYC: L1d 32 KiB 8-way, L2 1 MiB 8-way per core, L3 32 MiB 16-way shared, 64 B lines),
+# because the simulator has only two levels:
+#   LL = L3: the traffic between L3 and DRAM,
+#   LL = L2: the traffic between L2 and L3 (or DRAM).
+# The simulator is callgrind's (the same as cachegrind's: its miss counts agree with
+# cachegrind --cache-sim=yes to 0.1 %), because with --simulate-wb=yes it also counts the misses
+# that evict a dirty line, i.e. the write-backs; cachegrind is 2.3 times faster but counts only
+# the lines coming in.
+#
+# Output, per configuration and model, in bytes per material-cell update (Δ count × 64 B /
+# (2 steps × cells × materials)):
+#   read fills   lines loaded on a read miss
+#   write fills  lines loaded on a write miss (write-allocate, as these caches do; the hardware
+#                reads the line before the store, so it is real traffic)
+#   write-backs  dirty lines evicted to the next level
+#   total        the sum: bytes moved between the two levels, both directions
+# Not modelled: hardware prefetch (it moves the same lines earlier, not more of them), AMD's
+# victim (exclusive) L3 (LL = L3 skips L2: lines that fit in L2 + L3 but not in L3 alone count as
+# DRAM traffic), non-temporal stores, other threads or processes sharing L3; dirty lines still
+# in the cache at exit are never written back, which the K / K + 2 difference cancels.
+# Compare with the minimum a step must move: its state in and out (ice_storage.hpp MaterialState:
+# ρ, u, e, ρ°, θ, c per material, S = 7 doubles in 2D and 8 in 3D, and the pressure per cell), read
+# once and written once: fills (read and write-allocate) of 2 × 8 S + 16 / materials bytes and
+# write-backs of 8 S + 8 / materials, per material-cell update.
+#
+# Usage: bench/ice_traffic.sh [dim:n:materials:corners ...]   (default: the list below)
+#   env BUILD (build/release), K (1: steps of the shorter run), MODELS ("L3 L2"),
+#   KEEP (a folder: keep the driver and the logs there)
+# The simulator runs 100-150 times slower than native: the default list takes about 40 minutes
+# on one core. Not part of the build or the tests; needs valgrind (Debian package valgrind).
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD:-$root/build/release}
+K=${K:-1}
+MODELS=${MODELS:-L3 L2}
+configs=("$@")
+if [ ${#configs[@]} -eq 0 ]; then
+  # 2D 256², one material (its arrays, 30 MB, fit L3); far beyond L3: 2D 1024² (480 MB) and 512²
+  # with 3 materials (360 MB, a quarter of the simulated time of 1024²), 3D 64³ (120 MB per
+  # material) with 1 and 3 materials.
+  configs=(2:256:1:0 2:1024:1:0 2:512:3:0 3:64:1:0 3:64:3:0)
+fi
+command -v valgrind >/dev/null || { echo "ice_traffic: valgrind not found (apt-get install valgrind)" >&2; exit 1; }
+for lib in libbcf_mpmice_ice.a libbcf_mpmice_eos.a; do
+  [ -f "$build/plugins/mpmice/$lib" ] || { echo "ice_traffic: $build/plugins/mpmice/$lib missing: build it first" >&2; exit 1; }
+done
+
+if [ -n "${KEEP:-}" ]; then
+  work=$KEEP && mkdir -p "$work"
+else
+  work=$(mktemp -d /tmp/ice_traffic.XXXXXX) && trap 'rm -rf "$work"' EXIT
+fi
+cat > "$work/driver.cpp" <<'EOF'
+// ice_bench's explosion (its main renamed away) advanced a given number of steps on one thread.
+#define main ice_bench_main
+#include "ice_bench.cpp"
+#undef main
+#include <cstdio>
+#include <cstdlib>
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: driver dim n materials steps corners\n");
+    return 2;
+  }
+  const int dimension = std::atoi(argv[1]), n = std::atoi(argv[2]), materials = std::atoi(argv[3]);
+  const int steps = std::atoi(argv[4]);
+  const auto grid = box(dimension, n);
+  std::vector<bcf::mpmice::MaterialSpec> specs;
+  for (int m = 0; m < materials; ++m) {
+    const Gas& gas = kGases[static_cast<std::size_t>(m)];
+    specs.push_back({gas.name, ideal_gas(gas, kAmbientDensity), gas.cv});
+  }
+  bcf::mpmice::IceOptions options;  // as ice_bench's, on one thread
+  options.threads = 1;
+  options.corner_transport = std::atoi(argv[5]) != 0;
+  options.patch_cells = dimension == 2 ? std::array<int, 3>{64, 64, 1} : std::array<int, 3>{32, 32, 32};
+  IceSolver solver(grid, std::move(specs), options);
+  solver.initialize(explosion(grid, materials));
+  for (int s = 0; s < steps; ++s) solver.advance(solver.stable_time_step());
+  std::printf("cells %lld steps %d time %.9e\n", static_cast<long long>(grid.cell_count()), steps, solver.time());
+}
+EOF
+g++ -std=c++20 -O3 -DNDEBUG -fopenmp -I"$root/bench" -I"$root/plugins/mpmice" -I"$root/framework/include" \
+  -I"$build/framework/include" -isystem "$build/idl/generated" "$work/driver.cpp" -o "$work/driver" \
+  -Wl,-rpath,"$build/lib" "$build/plugins/mpmice/libbcf_mpmice_ice.a" "$build/plugins/mpmice/libbcf_mpmice_eos.a" \
+  "$build/lib/libbcf-sdk.so" -lbenchmark -lyaml-cpp
+
+# Cache models: name, LL geometry (size,associativity,line).
+declare -A ll=([L3]=33554432,16,64 [L2]=1048576,8,64)
+
+# One simulated run: prints the data read fills, write fills and write-backs of the last level
+# (callgrind events DLmr, DLmw and ILdmr + DLdmr + DLdmw, the misses that evicted a dirty line).
+run_one() {  # model dim n materials steps corners
+  local out="$work/$1.$2.$3.$4.$5.$6.callgrind"
+  valgrind --tool=callgrind --cache-sim=yes --simulate-wb=yes --I1=32768,8,64 --D1=32768,8,64 --LL="${ll[$1]}" \
+    --callgrind-out-file="$out" "$work/driver" "$2" "$3" "$4" "$5" "$6" > "$out.log" 2>&1 ||
+    { echo "ice_traffic: the run failed, see $out.log" >&2; return 1; }
+  awk '/^events:/ { for (i = 2; i <= NF; ++i) col[$i] = i - 1 }
+       /^summary:/ { print $(col["DLmr"] + 1), $(col["DLmw"] + 1), $(col["ILdmr"] + 1) + $(col["DLdmr"] + 1) + $(col["DLdmw"] + 1) }' "$out"
+}
+
+printf '%-12s %-3s %12s %12s %12s %12s\n' config LL "read fills" "write fills" write-backs total
+for config in "${configs[@]}"; do
+  IFS=: read -r dim n materials corners <<< "$config"
+  cells=$((n ** dim))
+  for model in $MODELS; do
+    read -r r0 w0 b0 < <(run_one "$model" "$dim" "$n" "$materials" "$K" "$corners")
+    read -r r2 w2 b2 < <(run_one "$model" "$dim" "$n" "$materials" $((K + 2)) "$corners")
+    awk -v r0="$r0" -v w0="$w0" -v b0="$b0" -v r2="$r2" -v w2="$w2" -v b2="$b2" -v u="$((2 * cells * materials))" \
+      -v c="$config" -v m="$model" 'BEGIN {
+        r = (r2 - r0) * 64 / u; w = (w2 - w0) * 64 / u; b = (b2 - b0) * 64 / u
+        printf "%-12s %-3s %12.1f %12.1f %12.1f %12.1f\n", c, m, r, w, b, r + w + b }'
+  done
+done
