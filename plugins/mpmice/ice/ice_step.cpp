@@ -57,7 +57,7 @@
 //       kinetic energy the exchange removes, −Σ_m ΔK_m, goes to internal energy by mass
 //       fraction: E_m += ΔK_m − (m_m/Σm) Σ_s ΔK_s. Heat: q_mn = h_mn (T'_n − T'_m), E_m += Σ_n q_mn.
 //  7. Advection (§1.11; ice_advect.cpp) of m, mu, E^L and mv with u_f: donor-cell slabs A_f |u_f| Δt on each face
-//     (in 2D with corner pieces, IceOptions::corner_transport, ice_advect.cpp). Second order reconstructs ρ^L and the specific values u, e^L, v with
+//     (in 2D with corner pieces, IceOptions::corner_transport, ice_advect_corners.cpp). Second order reconstructs ρ^L and the specific values u, e^L, v with
 //     monotonized-central limited slopes along the face normal (van Leer, JCP 23, 1977); the flux of m q is
 //     F q_slab with the mass flux F = ρ_slab A_f u_f Δt (energy: F (e_slab + |u_slab|²/2)), so q
 //     stays within its neighbours' range
@@ -683,23 +683,26 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           if (n > 1) exchange_cell<Dim, N>(mass, mom, energy, theta, total_mass, volume, dt, exchange, heat_on ? heat : nullptr);
         }
         patch.energy_correction[c] = correction;
-        // Mixture velocity and the dominant material, for the specific values of traces.
+        // Mixture velocity and the dominant material, for the specific values of traces (only
+        // computed where the cell has a trace: they are read nowhere else).
         double mixture_velocity[Dim];
         for (int a = 0; a < Dim; ++a) mixture_velocity[a] = 0.0;
-        std::size_t dominant = 0;
         double dominant_e = 0.0;
         if constexpr (!single) {
-          for (std::size_t m = 0; m < n && n > 1; ++m) {
-            if (mass[m] > mass[dominant]) dominant = m;
-            for (int a = 0; a < Dim; ++a) mixture_velocity[a] += mom[a][m];
-          }
-        }
-        for (int a = 0; a < Dim; ++a) mixture_velocity[a] = total_mass > 0.0 ? mixture_velocity[a] / total_mass : 0.0;
-        if constexpr (!single) {
-          if (n > 1 && mass[dominant] > 0.0) {
-            double u2 = 0.0;
-            for (int a = 0; a < Dim; ++a) u2 += mom[a][dominant] * mom[a][dominant];
-            dominant_e = energy[dominant] / mass[dominant] - 0.5 * u2 / (mass[dominant] * mass[dominant]);
+          bool any_trace = false;
+          for (std::size_t m = 0; m < n; ++m) any_trace = any_trace || (mass[m] > 0.0 && mass[m] < trace_mass_fraction * total_mass);
+          if (any_trace) {
+            std::size_t dominant = 0;
+            for (std::size_t m = 0; m < n && n > 1; ++m) {
+              if (mass[m] > mass[dominant]) dominant = m;
+              for (int a = 0; a < Dim; ++a) mixture_velocity[a] += mom[a][m];
+            }
+            for (int a = 0; a < Dim; ++a) mixture_velocity[a] = total_mass > 0.0 ? mixture_velocity[a] / total_mass : 0.0;
+            if (n > 1 && mass[dominant] > 0.0) {
+              double u2 = 0.0;
+              for (int a = 0; a < Dim; ++a) u2 += mom[a][dominant] * mom[a][dominant];
+              dominant_e = energy[dominant] / mass[dominant] - 0.5 * u2 / (mass[dominant] * mass[dominant]);
+            }
           }
         }
         for (std::size_t m = 0; m < n; ++m) {
