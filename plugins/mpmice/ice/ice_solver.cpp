@@ -763,7 +763,8 @@ void IceSolver::save_state(StateWriter& out) const {
   out.write(s.floors.energy);
   out.write(s.floors.events);
   for (const PatchData& patch : s.patches)
-    visit_state(const_cast<PatchData&>(patch), s.current, s.count(), [&](const Field& f) { out.write(f); });
+    visit_state(const_cast<PatchData&>(patch), s.current, s.count(),
+                [&](const Field& f) { out.write(std::vector<double>(f.begin(), f.end())); });
 }
 
 void IceSolver::restore_state(StateReader& in) {
@@ -786,9 +787,11 @@ void IceSolver::restore_state(StateReader& in) {
   s.floors.events = in.read<std::int64_t>();
   for (PatchData& patch : s.patches)
     visit_state(patch, s.current, s.count(), [&](Field& f) {
-      const std::size_t n = f.size();
-      in.read(f);
-      if (f.size() != n) throw Error("ICE: a saved patch array has " + std::to_string(f.size()) + " values, not " + std::to_string(n));
+      std::vector<double> saved;  // the stream's plain vector, copied into the Field (its allocator differs)
+      in.read(saved);
+      if (saved.size() != f.size())
+        throw Error("ICE: a saved patch array has " + std::to_string(saved.size()) + " values, not " + std::to_string(f.size()));
+      std::copy(saved.begin(), saved.end(), f.begin());
     });
 }
 

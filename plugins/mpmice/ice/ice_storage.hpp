@@ -3,6 +3,7 @@
 // arrays) over the patch's cells including ghosts, all allocated at construction. Internal to the
 // ICE library (ice_solver.cpp, ice_step.cpp).
 #include "grid/patch_layout.hpp"
+#include "ice/field_allocator.hpp"
 #include "ice/ice_solver.hpp"
 
 #include <array>
@@ -12,7 +13,7 @@
 
 namespace bcf::mpmice {
 
-using Field = std::vector<double>;
+using Field = std::vector<double, FieldAllocator<double>>;  // large arrays at staggered page offsets (field_allocator.hpp)
 
 // A material whose mass is below this fraction of the cell's mass is a trace there: it is left
 // out of the equilibration, the exchange and the energy checks, and after each advection it is
@@ -74,7 +75,7 @@ struct PatchData {
   // Face areas by axis and local x index + ghosts[0] (they depend on x only: r in r-z).
   std::array<std::vector<double>, 3> face_area;
   double area(int axis, int local_i) const { return face_area[std::size_t(axis)][std::size_t(local_i + layout.ghosts[0])]; }
-  std::array<std::vector<double>, 2> pressure;       // equilibration pressure, per state copy
+  std::array<Field, 2> pressure;                     // equilibration pressure, per state copy
   std::array<std::vector<MaterialState>, 2> state;   // [copy][material]
   std::vector<MaterialWork> work;                    // [material]
   Field new_pressure;                                // P^{n+1} = P_eq + ΔP
