@@ -35,8 +35,8 @@
 # Usage: bench/ice_traffic.sh [dim:n:materials:corners ...]   (default: the list below)
 #   env BUILD (build/release), K (1: steps of the shorter run), MODELS ("L3 L2"),
 #   KEEP (a folder: keep the driver and the logs there)
-# The simulator runs 100-150 times slower than native: the default list takes about 40 minutes
-# on one core. Not part of the build or the tests; needs valgrind (Debian package valgrind).
+# The simulator runs 100-150 times slower than native: the default list takes about an hour on
+# one core (2D 1024² alone 10-20 minutes; MODELS=L3 halves it). Not part of the build or the tests; needs valgrind (Debian package valgrind).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
