@@ -8,7 +8,8 @@
 //    1000 kg/m^3, 1e9 Pa) left of x0 = 0.7 m, ideal air (gamma 1.4, 50 kg/m^3, 1e5 Pa) right,
 //    t = 229 us; p* = 1.419e7 Pa, u* = 482.6 m/s, contact at 0.8105 m, shock at 0.8338 m.
 // Each material is one ICE material; the other is present as a trace (volume fraction 1e-6;
-// 0, i.e. absent, where a test says so),
+// 0, i.e. absent, where a test says so; at its own side's density and the local pressure unless
+// a test puts it at its host's temperature),
 // and the default momentum exchange (1e15 kg/(m^3 s)) keeps the two at one velocity.
 //
 // The properties a multi-material interface scheme must have (Saurel & Abgrall 1999; Abgrall,
@@ -121,14 +122,15 @@ TEST(MpmiceIceTwoMaterial, ModifiedSodConvergesInL1) {
   // over w cells: w = 8 at the contact, 5 at the shock, 4 for the two corners of the
   // rarefaction (J = its full range), times 1.5. Jumps: density 0.536 (rarefaction), 0.139
   // (contact), 0.200 (shock); velocity 1.276 and 1.276; pressure 1.570 and 0.330. The estimate
-  // without the factor is 0.0106, 0.0287, 0.0198; measured 0.0101, 0.0266, 0.0213.
+  // without the factor is 0.0106, 0.0287, 0.0198; measured 0.0115, 0.0306, 0.0249 (0.0101, 0.0266,
+  // 0.0213 before the volume traces stopped limiting the time step: 162 steps, not 258).
   const double dx = 0.01;
   EXPECT_LT(e[0].density, 1.5 * (0.536 * 4 + 0.139 * 8 + 0.200 * 5) / 4 * dx);
   EXPECT_LT(e[0].velocity, 1.5 * (1.276 * 4 + 1.276 * 5) / 4 * dx);
   EXPECT_LT(e[0].pressure, 1.5 * (1.570 * 4 + 0.330 * 5) / 4 * dx);
   // Orders over 200 -> 400: ~1 for u and p (shock), 1/2 to 2/3 for rho (contact; Banks, Aslam &
   // Rider, J. Comput. Phys. 227:6985, 2008), with 0.2-0.25 allowance for the pre-asymptotic
-  // range (measured 0.89, 0.87, 0.84).
+  // range (measured 0.84, 0.81, 0.79).
   EXPECT_GT(observed_order(e[1].velocity, e[2].velocity), 0.75);
   EXPECT_GT(observed_order(e[1].pressure, e[2].pressure), 0.75);
   EXPECT_GT(observed_order(e[1].density, e[2].density), 0.45);
@@ -141,8 +143,8 @@ TEST(MpmiceIceTwoMaterial, ModifiedSodKeepsPressureAndVelocityContinuousAtTheCon
   // (gamma_L - gamma_R)/gamma ~ 30 % there; the ICE pressure equilibration should keep it to the
   // plateau error of a single-gas run, a few per cent. Bounds: 3 % deviation, 2 % from one cell
   // to the next, total variation 5 % of p* (an oscillation-free profile has TV = its overshoot
-  // range). Measured at 400 cells: 0.65 %, 0.45 % (u), 1.2 %, 3.9 % (a small wiggle of
-  // +-0.6 % in the 6 mixed cells).
+  // range). Measured at 400 cells: 0.52 %, 0.32 % (u), 1.0 %, 3.3 % (a small wiggle in the
+  // mixed cells; 0.65 %, 0.45 %, 1.2 %, 3.9 % before the volume traces).
   const RiemannProblem problem = modified_sod();
   const RiemannSolution exact = exact_of(problem);
   const RiemannRun run = run_riemann(problem, 400, options(2));
@@ -176,7 +178,7 @@ TEST(MpmiceIceTwoMaterial, ToroTest3AsTwoIdenticalMaterials) {
   // sides as two ICE materials of the same gas: the mixture must behave as the single gas.
   // Bound: the L1 errors within 2 x those of the one-material run on the same grid (the
   // interface adds the mixed-cell error of the equilibration at the contact, which the single
-  // gas does not have; measured 1.49 x for rho, 0.85 x for u, 0.83 x for p), and fractions in
+  // gas does not have; measured 1.43 x for rho, 0.85 x for u, 0.84 x for p), and fractions in
   // [0, 1].
   RiemannProblem problem;
   problem.left_gas = problem.right_gas = {1.4, 0.0};
@@ -229,13 +231,13 @@ constexpr double water_air_velocity_bound = 1.5 * (482.6 * 4 + 482.6 * 5) / 4 * 
 constexpr double water_air_pressure_bound = 1.5 * (9.86e8 * 6 + 1.4e7 * 5) / 4 * water_air_dx;        // 2.24e7
 
 TEST(MpmiceIceTwoMaterial, WaterAirConvergesInL1) {
-  // Measured: L1 rho 11.2, 7.85, 3.96; u 11.6, 7.31, 3.82; p 1.85e7, 1.05e7, 5.68e6 (100, 200,
-  // 400 cells).
+  // Measured: L1 rho 11.7, 7.78, 3.97; u 12.0, 7.32, 3.77; p 2.02e7, 1.15e7, 6.25e6 (100, 200,
+  // 400 cells; 253 steps at 100 cells, 564 while the hot air trace's sound speed set the step).
   const WaterAirStudy s = water_air_study();
   EXPECT_LT(s.errors[0].density, water_air_density_bound);
   EXPECT_LT(s.errors[0].velocity, water_air_velocity_bound);
   EXPECT_LT(s.errors[0].pressure, water_air_pressure_bound);
-  // Orders over 200 -> 400 (measured 0.99, 0.94, 0.88): as for the modified Sod, less 0.15 for
+  // Orders over 200 -> 400 (measured 0.97, 0.96, 0.88 for rho, u, p): as for the modified Sod, less 0.15 for
   // the stiffer problem (the shock is only 2.3 cells from the contact at 100 cells).
   EXPECT_GT(observed_order(s.errors[1].velocity, s.errors[2].velocity), 0.6);
   EXPECT_GT(observed_order(s.errors[1].pressure, s.errors[2].pressure), 0.6);
@@ -248,9 +250,10 @@ TEST(MpmiceIceTwoMaterial, WaterAirConvergesInL1) {
 // against air (density ratio 20, p_inf jump 6e8 Pa) is the classic case for spurious pressure
 // oscillations at the interface (Saurel & Abgrall 1999 section 6). Bounds: 5 % deviation from
 // p* and u*, total variation of p 10 % of p*.
-void expect_water_air_contact(int advection_order, double trace = 1e-6) {
+void expect_water_air_contact(int advection_order, double trace = 1e-6, bool trace_at_host_temperature = false) {
   RiemannProblem problem = water_air();
   problem.trace = trace;
+  problem.trace_at_host_temperature = trace_at_host_temperature;
   const RiemannSolution exact = exact_of(problem);
   const RiemannRun run = run_riemann(problem, 800, options(advection_order));
   const ContactCheck c = check_contact(run, exact, problem, 0.05, 0.01);
@@ -262,7 +265,7 @@ void expect_water_air_contact(int advection_order, double trace = 1e-6) {
 }
 
 TEST(MpmiceIceTwoMaterial, WaterAirFirstOrderKeepsPressureAndVelocityContinuousAtTheContact) {
-  // Donor-cell advection: measured max |p - p*|/p* 0.3 %, TV(p)/p* 0.5 %.
+  // Donor-cell advection: measured max |p - p*|/p* 0.6 %, TV(p)/p* 0.3 %.
   expect_water_air_contact(1);
 }
 
@@ -273,23 +276,26 @@ TEST(MpmiceIceTwoMaterial, WaterAirZeroFractionsSecondOrderKeepsPressureAndVeloc
   expect_water_air_contact(2, 0.0);
 }
 
-// DISABLED: the test below exposes a solver defect reported with numbers in the verification
-// report (and /tmp/ice-bugs.md): with second-order advection at CFL 0.4 and trace volume
-// fractions 1e-6, the water/air run has a spurious air pocket (water fraction 0.979) 0.015 m
-// behind the contact and pressure oscillations of +-15 % of p* around it (TV(p)/p* = 1.24 at
-// 800 cells). (With zero fractions for the absent materials the contact is clean: 0.5 %, TV
-// 0.014.) Compiled, and run with --gtest_also_run_disabled_tests.
-// The cause, measured (docs/theory/ice.md section 3, "Trace gas in a liquid under tension"):
-// the start of the contact leaves the water next to it in tension (the zero-fraction run: -2.2e7
-// Pa = -1.5 p* in the cell left of x0 at t = 1.5-4 us, which the stiffened gas holds and
-// recovers from). With a 1e-6 air trace there, the equilibration at fixed e_m lets the air fill
-// the water's volume deficit instead: theta_air 7e-5 -> 3e-3 in one step (cell 559 of 800,
-// step 22), a free expansion, while the linear increment P^{n+1} = -1.2e7 Pa makes the
-// compressibility-partition work P^{n+1} f_m sum(D) heat the expanding air by 5e7 J/kg. The
-// hot, thin air (e/rho^0.4 x4-30) is the pocket; second-order advection of e and rho with
-// independent slopes then heats the remnant air of the cell the contact leaves (+13 % of e per
-// step), and the sharp contact keeps it. First order diffuses the cold shocked air into it.
-TEST(MpmiceIceTwoMaterial, DISABLED_WaterAirSecondOrderKeepsPressureAndVelocityContinuousAtTheContact) {
+TEST(MpmiceIceTwoMaterial, WaterAirSecondOrderKeepsPressureAndVelocityContinuousAtTheContact) {
+  // Every material present everywhere, the absent one at volume fraction 1e-6 (as Uintah inputs
+  // write them), each trace at its host's temperature and pressure. Volume traces (theta below
+  // 1e-5, equilibration.hpp) are not relaxed to the cell's pressure, so the air trace in the
+  // water does not cavitate where the contact's start-up puts the water in tension (-2.2e7 Pa,
+  // held as in the zero-fraction run). Measured: max |p - p*|/p* 0.84 %, |u - u*|/u* 0.16 %,
+  // TV(p)/p* 4.1 % (without the held traces 27 %; docs/theory/ice.md section 3).
+  expect_water_air_contact(2, 1e-6, true);
+}
+
+// DISABLED: the same with each trace at its own side's density and the local pressure, so the
+// air trace in the water is at 50 kg/m^3 and 1e9 Pa (e = 5e7 J/kg, 7e4 K). Still a spurious hot
+// air pocket 10-15 cells behind the contact (water fraction 0.98, TV(p)/p* 1.05, max |p - p*|
+// 17 %; 1.24 and 15 % before the volume traces were held). What is left, measured (docs/theory/
+// ice.md section 3): with no cavitation at all the shocked air's tail, which the contact leaves
+// behind in the water cells, mixes with the 7e4 K trace air and heats past it (5e7 -> 1e8 J/kg
+// over 1500 steps at the pocket's core), partly in the Lagrangian phase and partly by inflow
+// from hotter neighbours. A colder trace removes it (e_air 1e6 J/kg: TV 0.03). Compiled, and run
+// with --gtest_also_run_disabled_tests.
+TEST(MpmiceIceTwoMaterial, DISABLED_WaterAirHotTraceSecondOrderKeepsPressureAndVelocityContinuousAtTheContact) {
   expect_water_air_contact(2);
 }
 

@@ -43,6 +43,12 @@ struct RiemannProblem {
   // right_gas).
   bool two_materials = false;
   double trace = 1e-6;
+  // The state of a trace: false, its own side's density at the local pressure (a gas trace in
+  // the water is then at 50 kg/m^3 and 1e9 Pa, e = 5e7 J/kg, 7e4 K); true, the host's
+  // temperature and pressure, as an input that sets one temperature per region writes it (both
+  // materials have c_v = 717.5 J/(kg K) and no cold energy, so equal T is equal e), its density
+  // from its own EOS.
+  bool trace_at_host_temperature = false;
 };
 
 // The numerical solution at end_time, cell by cell, with the mixture quantities an observer sees
@@ -97,6 +103,12 @@ inline RiemannRun run_riemann(const RiemannProblem& problem, int cells, IceOptio
       state.volume_fraction[m][i] = home ? 1.0 - problem.trace : problem.trace;
       state.density[m][i] = rho;
       state.specific_energy[m][i] = stiffened_gas_energy(gas, rho, s.pressure);
+      if (!home && problem.trace_at_host_temperature) {
+        const exact::StiffenedGas& host = m == 0 ? problem.right_gas : problem.left_gas;
+        const double e = stiffened_gas_energy(host, s.density, s.pressure);
+        state.specific_energy[m][i] = e;
+        state.density[m][i] = (s.pressure + gas.gamma * gas.p_inf) / ((gas.gamma - 1.0) * e);
+      }
       state.velocity[m][0][i] = s.velocity;
     }
   }

@@ -16,7 +16,7 @@ struct Residual {
   double slope = 0.0;      // dR/dP
 };
 
-Residual evaluate(std::span<EquilibrationMaterial> materials, double p) {
+Residual evaluate(std::span<EquilibrationMaterial> materials, double p, double filled_volume) {
   Residual r;
   double sum_theta = 0.0;
   for (auto& m : materials) {
@@ -39,14 +39,14 @@ Residual evaluate(std::span<EquilibrationMaterial> materials, double p) {
       return r;
     }
   }
-  r.value = sum_theta - 1.0;
+  r.value = sum_theta - filled_volume;
   return r;
 }
 
 }  // namespace
 
 EquilibrationResult equilibrate(std::span<EquilibrationMaterial> materials, double pressure_guess,
-                                int max_iterations, double tolerance) {
+                                int max_iterations, double tolerance, double filled_volume) {
   EquilibrationResult result;
   const double inf = std::numeric_limits<double>::infinity();
   double low = -inf;  // R > 0 here (pressure too low)
@@ -55,7 +55,7 @@ EquilibrationResult equilibrate(std::span<EquilibrationMaterial> materials, doub
   double last_admissible = std::numeric_limits<double>::quiet_NaN();
   for (int iteration = 1; iteration <= max_iterations; ++iteration) {
     result.iterations = iteration;
-    const Residual r = evaluate(materials, p);
+    const Residual r = evaluate(materials, p, filled_volume);
     double next;
     if (!r.admissible) {
       low = std::max(low, p);

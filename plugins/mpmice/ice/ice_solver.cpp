@@ -558,20 +558,48 @@ void IceSolver::Impl::equilibrate_patch(PatchData& patch, int copy, const Field&
           }
         }
         if (present == 0) return fail(i, j, k, -1, "no material left in the cell", 0.0);
+        // Volume traces (equilibration.hpp: θ below volume_trace_fraction at their advected ρ°)
+        // keep their volume; the others fill the rest of the cell.
+        bool held[max_materials] = {};
+        double filled = 1.0;
+        if (present > 1) {
+          double held_volume = 0.0;
+          for (std::size_t m = 0; m < n; ++m) {
+            if (!(eq[m].bulk_density > 0.0)) continue;
+            const double theta = eq[m].bulk_density / eq[m].material_density;
+            if (theta < volume_trace_fraction) {
+              held[m] = true;
+              held_volume += theta;
+            }
+          }
+          if (held_volume > 0.0) {
+            filled = 1.0 - held_volume;
+            for (std::size_t m = 0; m < n; ++m)
+              if (held[m]) {
+                if (eq[m].specific_energy < 0.0 && negative_energy_matters(*eq[m].eos, eq[m].material_density, eq[m].specific_energy))
+                  return fail(i, j, k, int(m), "negative specific internal energy", eq[m].specific_energy);
+                eq[m].bulk_density = 0.0;
+                --present;
+              }
+            for (std::size_t m = 0; m < n; ++m)
+              if (eq[m].bulk_density > 0.0) last = int(m);
+          }
+        }
         if (present == 1) {
-          // One material present: it fills the cell, ρ° = ρ.
+          // One material present: it fills the cell (less the volume traces' share), ρ° = ρ / filled.
           EquilibrationMaterial& only = eq[std::size_t(last)];
           try {
-            const materials::PressureState ps = only.eos->pressure(only.bulk_density, only.specific_energy);
+            const double host_density = only.bulk_density / filled;
+            const materials::PressureState ps = only.eos->pressure(host_density, only.specific_energy);
             if (only.specific_energy < 0.0 && ps.dp_de != 0.0)
               return fail(i, j, k, last, "negative specific internal energy", only.specific_energy);
-            const double c2 = ps.dp_drho + ps.dp_de * ps.pressure / (only.bulk_density * only.bulk_density);
+            const double c2 = ps.dp_drho + ps.dp_de * ps.pressure / (host_density * host_density);
             if (!pressure_admissible(ps.pressure))
               return fail(i, j, k, last, "NaN pressure", ps.pressure);
             if (!(c2 > 0.0)) return fail(i, j, k, last, "non-positive sound speed squared", c2);
             pressure[cell] = ps.pressure;
-            only.material_density = only.bulk_density;
-            only.volume_fraction = 1.0;
+            only.material_density = host_density;
+            only.volume_fraction = filled;
             only.sound_speed = std::sqrt(c2);
           } catch (const SolverError&) {
             return fail(i, j, k, last, "the equation of state refuses the state", only.bulk_density);
@@ -584,7 +612,7 @@ void IceSolver::Impl::equilibrate_patch(PatchData& patch, int copy, const Field&
                 negative_energy_matters(*eq[m].eos, eq[m].material_density, eq[m].specific_energy))
               return fail(i, j, k, int(m), "negative specific internal energy", eq[m].specific_energy);
           const EquilibrationResult r = equilibrate(std::span<EquilibrationMaterial>(eq, n), pressure_guess[cell],
-                                                    options.max_equilibration_iterations, options.equilibration_tolerance);
+                                                    options.max_equilibration_iterations, options.equilibration_tolerance, filled);
           if (!r.converged) return fail(i, j, k, -1, r.failure, r.residual);
           if (!std::isfinite(r.pressure)) return fail(i, j, k, -1, "NaN equilibration pressure", r.pressure);
           pressure[cell] = r.pressure;
@@ -594,8 +622,8 @@ void IceSolver::Impl::equilibrate_patch(PatchData& patch, int copy, const Field&
           if (here && eq[m].specific_energy < 0.0 && negative_energy_matters(*eq[m].eos, eq[m].material_density, eq[m].specific_energy))
             return fail(i, j, k, int(m), "negative specific internal energy", eq[m].specific_energy);
           st[m].material_density[cell] = eq[m].material_density;
-          // A trace keeps its previous material density; its fraction follows from it.
-          st[m].volume_fraction[cell] = here ? eq[m].volume_fraction : trace[m] ? st[m].bulk_density[cell] / eq[m].material_density : 0.0;
+          // A trace (mass or volume) keeps its material density; its fraction follows from it.
+          st[m].volume_fraction[cell] = here ? eq[m].volume_fraction : (trace[m] || held[m]) ? st[m].bulk_density[cell] / eq[m].material_density : 0.0;
           st[m].sound_speed[cell] = here ? eq[m].sound_speed : 0.0;
         }
       }
