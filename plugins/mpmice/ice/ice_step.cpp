@@ -194,6 +194,8 @@ void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
       for (std::int64_t c = 0; c < size; ++c) sum[c] += rho[c];
     }
   }
+  if (options.time_centred)
+    dispatch([&](auto dim, auto material_count) { expansion_kernel<decltype(dim)::value, decltype(material_count)::value>(patch); });
   dispatch([&](auto dim, auto material_count) { face_velocities_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
 
@@ -228,19 +230,13 @@ static inline bool cell_expands(std::size_t n, const double* const* rho, const d
   return flux > 0.0;
 }
 
+// patch.expands over the interior cells and one ghost layer on each active axis (corners
+// included; the kernels read the interior and the face neighbours), once per step from t^n.
 template <int Dim, int N>
-void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
+void IceSolver::Impl::expansion_kernel(PatchData& patch) {
   const PatchLayout& l = patch.layout;
-  const std::size_t cur = std::size_t(current);
   const std::size_t n = N > 0 ? std::size_t(N) : count();
-  const auto& st = patch.state[cur];
-  const double* pressure = patch.pressure[cur].data();
-  const std::uint8_t* blocked = patch.blocked.data();
-  const double* exchange = momentum_exchange.data();
-  const bool second_order = options.advection_order == 2;
-  // The interval the face velocity is predicted over: to t^{n+1/2} on time-centred faces (all of
-  // its forces, so that a hydrostatic balance stays exact), else Uintah's full step.
-  const bool time_centred = options.time_centred;
+  const auto& st = patch.state[std::size_t(current)];
   const double* sum_rho = patch.sum_density.data();
   const double* rho_n[max_materials];
   const double* vel_n[3][max_materials];
@@ -254,6 +250,30 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
     area_x[a] = patch.face_area[a].data() + l.ghosts[0];
     stride_n[a] = std::size_t(l.stride[a]);
   }
+  std::uint8_t* expands = patch.expands.data();
+  const int layer[3] = {Dim > 0 ? 1 : 0, Dim > 1 ? 1 : 0, Dim > 2 ? 1 : 0};
+  for (int k = -layer[2]; k < l.cells[2] + layer[2]; ++k)
+    for (int j = -layer[1]; j < l.cells[1] + layer[1]; ++j)
+      for (int i = -layer[0]; i < l.cells[0] + layer[0]; ++i) {
+        const std::size_t c = std::size_t(l.local(i, j, k));
+        expands[c] = cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, c, i) ? 1 : 0;
+      }
+}
+
+template <int Dim, int N>
+void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
+  const PatchLayout& l = patch.layout;
+  const std::size_t cur = std::size_t(current);
+  const std::size_t n = N > 0 ? std::size_t(N) : count();
+  const auto& st = patch.state[cur];
+  const double* pressure = patch.pressure[cur].data();
+  const std::uint8_t* blocked = patch.blocked.data();
+  const double* exchange = momentum_exchange.data();
+  const bool second_order = options.advection_order == 2;
+  // The interval the face velocity is predicted over: to t^{n+1/2} on time-centred faces (all of
+  // its forces, so that a hydrostatic balance stays exact), else Uintah's full step.
+  const bool time_centred = options.time_centred;
+  const std::uint8_t* expands = patch.expands.data();
   for (int a = 0; a < Dim; ++a) {
     const std::size_t ax = std::size_t(a);
     const std::int64_t s = l.stride[ax];
@@ -309,10 +329,8 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
           }
           // Outflow faces too: their ghosts are advanced as outgoing waves (ice_outflow.cpp).
           const double dp = (pressure[f] - pressure[L]) / dx;
-          // Time-centred between two expanding cells (local x index: i above the face, L's i - 1 on x).
-          const bool centred = time_centred &&
-                               cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, std::size_t(L), a == 0 ? i - 1 : i) &&
-                               cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, std::size_t(f), i);
+          // Time-centred between two expanding cells.
+          const bool centred = time_centred && expands[L] && expands[f];
           const double dt_face = centred ? 0.5 * dt : dt;
           double ustar[max_materials], vbar[max_materials];
           for (std::size_t m = 0; m < n; ++m) {
@@ -511,13 +529,7 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   const double* sum_rho = single ? st[0].bulk_density.data() : patch.sum_density.data();
   const double* old_p = patch.pressure[cur].data();
   const bool time_centred = options.time_centred;
-  // Bulk densities and velocities at t^n per material, for cell_expands.
-  const double* rho_n[max_materials];
-  const double* vel_n[3][max_materials];
-  for (std::size_t m = 0; m < n; ++m) {
-    rho_n[m] = arr[m].rho;
-    for (std::size_t a = 0; a < 3; ++a) vel_n[a][m] = arr[m].vel[a];
-  }
+  const std::uint8_t* expands_at = patch.expands.data();  // cell_expands, per cell (expansion_kernel)
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const double* heat = heat_exchange.data();
@@ -572,11 +584,11 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         // P^{n+1}; the cell's own pressure (the r-z hoop force, the p dV partition) at P^{n+1/2}
         // only if all its faces are, so that a uniform pressure still exerts no force.
         bool centred_lo[Dim], centred_hi[Dim];
-        const bool expands = time_centred && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c, i);
+        const bool expands = time_centred && expands_at[c];
         bool cell_centred = expands;
         for (int a = 0; a < Dim; ++a) {
-          centred_lo[a] = expands && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c - stride[a], a == 0 ? i - 1 : i);
-          centred_hi[a] = expands && cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area, stride, c + stride[a], a == 0 ? i + 1 : i);
+          centred_lo[a] = expands && expands_at[c - stride[a]];
+          centred_hi[a] = expands && expands_at[c + stride[a]];
           cell_centred = cell_centred && centred_lo[a] && centred_hi[a];
         }
         const double pc = cell_centred ? 0.5 * (old_p[c] + new_p[c]) : new_p[c];
