@@ -332,10 +332,10 @@ TEST(MpmiceIceComponent, CornerTransportParameterReachesTheSolver) {
 }
 
 // The component parameter time_centred reaches the solver: Uintah's tube (the example's set-up, the
-// deck's cfl 0.25, 0.5 ms) with it on differs from the default, whose fields are bitwise those of
-// time_centred: false, and its density error against the exact solution at the cell centres,
-// Σ|e|Δx/ρ_L, is below Uintah's 0.0042 (measured 0.00372; the default 0.00453, as
-// mpmice_ice_uintah_tube_test, which builds the same problem through the solver API).
+// deck's cfl 0.25, 0.5 ms) with it off differs from the default, whose fields are bitwise those of
+// time_centred: true, and the default's density error against the exact solution at the cell
+// centres, Σ|e|Δx/ρ_L, is below Uintah's 0.0042 (measured 0.00397; off, Uintah's levels, 0.00453,
+// as mpmice_ice_uintah_tube_test, which builds the same problem through the solver API).
 TEST(MpmiceIceComponent, TimeCentredParameterReachesTheSolver) {
   TempDir out("mpmice_time_centred");
   const bcf::test::Overrides tube{{"setup", example("uintah_riemann_sm.setup.yaml")}, {"end_time", 0.0005}, {"cfl", 0.25},
@@ -344,7 +344,7 @@ TEST(MpmiceIceComponent, TimeCentredParameterReachesTheSolver) {
   const auto off = density_with_switch(out, tube, "time_centred", false, "off");
   const auto on = density_with_switch(out, tube, "time_centred", true, "on");
   ASSERT_EQ(by_default.size(), 250u);
-  EXPECT_EQ(by_default, off);
+  EXPECT_EQ(by_default, on);
   const double rho_left = 1.1768292682926831, dx = 1.0 / 250;
   const bcf::exact::RiemannSolution exact({1.4, 0.0}, {rho_left, 0.0, 101325.0}, {1.4, 0.0}, {0.1 * rho_left, 0.0, 10132.5});
   auto error = [&](const std::vector<double>& rho) {
@@ -352,7 +352,8 @@ TEST(MpmiceIceComponent, TimeCentredParameterReachesTheSolver) {
     for (std::size_t i = 0; i < rho.size(); ++i) sum += std::abs(rho[i] - exact.sample(((double(i) + 0.5) * dx - 0.5) / 0.0005).density);
     return sum * dx / rho_left;
   };
-  std::printf("Uintah tube through the component: L1/rho_L %.5f (Uintah's levels), %.5f (time-centred)\n", error(off), error(on));
+  std::printf("Uintah tube through the component: L1/rho_L %.5f (Uintah's levels), %.5f (time-centred), %.5f (default)\n", error(off),
+              error(on), error(by_default));
   EXPECT_LT(error(on), 0.0042);
   EXPECT_LT(error(on), 0.9 * error(off));
 }

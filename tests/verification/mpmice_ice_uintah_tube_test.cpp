@@ -75,7 +75,7 @@ double exact_shock_position(const bcf::exact::RiemannSolution& exact, const Riem
   return p.x0 + speed * p.end_time;
 }
 
-// time_centred: IceOptions::time_centred (false: Uintah's time levels, the default).
+// time_centred: IceOptions::time_centred (false: Uintah's time levels; the solver's default is true).
 TubeResult run_tube(double cfl, int advection_order = 2, bool time_centred = false) {
   const RiemannProblem problem = uintah_riemann_sm();
   IceOptions options;
@@ -130,19 +130,21 @@ TubeResult run_tube(double cfl, int advection_order = 2, bool time_centred = fal
 //   Uintah's      0.10  915   0.00751     0.00413     0.00371     0.00198     0.00126 0.00039 0.00050   0.43 % slow
 //   Uintah's      0.25  363   0.00824     0.00453     0.00412     0.00239     0.00127 0.00037 0.00051   0.38 % slow
 //   Uintah's      0.40  225   0.00926     0.00510     0.00468     0.00290     0.00129 0.00036 0.00055   0.33 % slow
-//   time-centred  0.10  915   0.00699     0.00385     0.00343     0.00175     0.00125 0.00039 0.00046   0.39 % slow
-//   time-centred  0.25  363   0.00675     0.00372     0.00330     0.00171     0.00123 0.00037 0.00041   0.28 % slow
-//   time-centred  0.40  225   0.00683     0.00376     0.00334     0.00179     0.00124 0.00035 0.00038   0.19 % slow
+//   time-centred  0.10  915               0.00394     0.00352     0.00183     0.00126 0.00039 0.00045   0.42 % slow
+//   time-centred  0.25  363               0.00397     0.00355     0.00192     0.00126 0.00037 0.00042   0.34 % slow
+//   time-centred  0.40  225               0.00412     0.00370     0.00210     0.00129 0.00035 0.00038   0.26 % slow
+//   (time-centred: the default, with the pressure sensor of ice_step.cpp's centring_kernel; with
+//   expansion alone, before 2026-12-21: 0.00385 / 0.00372 / 0.00376, rarefaction 0.00175-0.00179)
 //   (energy change -4e-15 in every run; first order at 0.25: 0.00869)
 //
 // With Uintah's time levels the error grows with the CFL number, and all of the growth is in the
 // rarefaction (+46 % from cfl 0.1 to 0.4; contact, shock and plateaus do not move): the face
 // velocity is advanced over the full Δt with P^n and the forces use P^{n+1}, which counts the Δt²
 // terms of the Taylor expansion twice (ICE's O(Δt) pressure smoothing, docs/theory/ice.md §2),
-// smearing the rarefaction's head and tail. Time-centred (IceOptions::time_centred: t^{n+1/2} face
-// velocities and P^{n+1/2} forces between expanding cells) the error no longer depends on the CFL
-// number and is below Uintah's figure at every cfl. The option is off by default (it spreads the
-// 2D Sedov fronts, ice_solver.hpp), so Uintah's levels keep their regression bounds here.
+// smearing the rarefaction's head and tail. Time-centred (IceOptions::time_centred, the default:
+// t^{n+1/2} face velocities and P^{n+1/2} forces where the flow expands and the pressure is smooth)
+// the error grows much less with the CFL number and is below Uintah's figure at every cfl. Uintah's
+// levels (time_centred: false) keep their regression bounds here.
 TEST(MpmiceIceUintahTube, AgainstUintahOnItsOwnDeck) {
   const TubeResult deck = run_tube(0.25);
   const TubeResult fast = run_tube(0.4);
@@ -177,16 +179,19 @@ TEST(MpmiceIceUintahTube, TimeCentredIsBelowUintahAtEveryCfl) {
   for (const auto* r : {&deck, &fast, &fine_step}) {
     // Energy still to round-off (the face work stays one shared number per face).
     EXPECT_LT(std::abs(r->energy_change), 1e-12);
-    // Uintah's 0.0042 at the deck's cfl and at 0.1 and 0.4 (measured 0.00372, 0.00385, 0.00376:
-    // 8-11 % below it; the bound is Uintah's figure itself, the claim of the test).
+    // Uintah's 0.0042 at the deck's cfl and at 0.1 and 0.4 (measured 0.00397, 0.00394, 0.00412:
+    // 2-6 % below it; the bound is Uintah's figure itself, the claim of the test).
     EXPECT_LT(r->l1_over_left, 0.0042);
-    // The shock as above (measured 0.19-0.39 % slow; bound 0.6 %).
+    // The shock as above (measured 0.26-0.42 % slow; bound 0.6 %).
     EXPECT_LT(std::abs(r->shock_lag), 0.006);
   }
-  // Second order in time: the rarefaction's error no longer grows with the CFL number (measured
-  // x1.02 from cfl 0.1 to 0.4, against x1.46 with Uintah's levels; bound x1.1).
-  EXPECT_LT(fast.region[fan], 1.1 * fine_step.region[fan]);
-  // Better than Uintah's levels at the deck's cfl (measured 0.00372 vs 0.00453; bound 10 % below).
+  // Second order in time where centred: the rarefaction's error grows far less with the CFL number
+  // (measured x1.15 from cfl 0.1 to 0.4, against x1.46 with Uintah's levels; bound x1.25, between
+  // the two). Was x1.02 (bound x1.1) with expansion alone: the pressure sensor now hands the fan's
+  // head and tail, where the profile has a kink, back to Uintah's levels, which the Sedov fronts
+  // needed (docs/theory/ice.md §3).
+  EXPECT_LT(fast.region[fan], 1.25 * fine_step.region[fan]);
+  // Better than Uintah's levels at the deck's cfl (measured 0.00397 vs 0.00453; bound 10 % below).
   EXPECT_LT(deck.l1_over_left, 0.9 * run_tube(0.25).l1_over_left);
 }
 

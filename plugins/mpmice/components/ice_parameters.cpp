@@ -73,10 +73,10 @@ void add_ice_ports_and_parameters(ComponentDescriptor& d, bool steppable) {
   d.parameters.push_back(spec("corner_transport", ParameterType::Boolean, "", false,
                               "2D: corner (transverse) pieces in the advection's face fluxes. Second order along "
                               "the diagonal; about twice the cost of a 2D step."));
-  d.parameters.push_back(spec("time_centred", ParameterType::Boolean, "", false,
-                              "Lagrangian phase second order in time between expanding cells (t^{n+1/2} face "
-                              "velocities, (P^n + P^{n+1})/2 forces); false: Uintah's time levels. Lowers 1D errors; "
-                              "widens the 2D Sedov axis anisotropy (docs/theory/ice.md §3)."));
+  d.parameters.push_back(spec("time_centred", ParameterType::Boolean, "", true,
+                              "Lagrangian phase second order in time where the flow expands and the pressure is "
+                              "smooth (t^{n+1/2} face velocities, (P^n + P^{n+1})/2 forces, blended off at shocks); "
+                              "false: Uintah's time levels everywhere (docs/theory/ice.md §3)."));
   ParameterSpec threads = spec("threads", ParameterType::Integer, "", std::int64_t{0},
                                "OpenMP threads over patches (0: the solver chooses from the machine and the patch count).");
   threads.minimum = 0;

@@ -23,7 +23,7 @@ struct IceRunControls {
   double cfl = 0.4;
   int advection_order = 2;
   bool corner_transport = false;
-  bool time_centred = false;  // IceOptions::time_centred
+  bool time_centred = true;  // IceOptions::time_centred
   int threads = 0;
   double gauge_interval = 0.0;     // [s]; 0: every step
   std::vector<double> field_times; // [s], increasing

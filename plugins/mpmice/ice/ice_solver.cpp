@@ -219,7 +219,7 @@ IceSolver::IceSolver(GridGeometry grid, std::vector<MaterialSpec> materials, Ice
     make(patch.sum_theta_kappa);
     make(patch.divergence);
     make(patch.energy_correction);
-    if (s.options.time_centred) patch.expands.assign(size, 0);
+    if (s.options.time_centred) make(patch.centring);
     for (int a = 0; a < 3; ++a) {
       auto& area = patch.face_area[std::size_t(a)];
       area.assign(std::size_t(patch.layout.extent[0] + 1), 0.0);

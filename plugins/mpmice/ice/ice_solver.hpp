@@ -58,14 +58,12 @@ struct IceOptions {
   // Time levels of the Lagrangian phase (docs/theory/ice.md §3, ice_step.cpp). false: Uintah's —
   // face velocities over the full Δt, forces and work with P^{n+1}; both count the Δt² terms twice
   // (an O(Δt) pressure smoothing, the scheme's shock dissipation, and an error that grows with the
-  // CFL number). true: between two expanding cells (∇·u > 0 at t^n, no shock can form there) the
-  // face velocity is predicted to t^{n+1/2} and the face's force and work use
-  // P^{n+1/2} = (P^n + P^{n+1})/2 (second order in time); compressing faces keep Uintah's levels.
-  // Off by default: in 1D it lowers the error (Uintah's tube at cfl 0.25: L1(ρ)/ρ_L 0.00453 ->
-  // 0.00372, below Uintah's 0.0042), but in 2D the strong Sedov fronts run ahead along the axes
-  // and symmetry planes (r-z 100²: spread over rays 0.0031 -> 0.029, the axis test's 0.8 Δx bound
-  // missed by 2.5 Δx at the pole).
-  bool time_centred = false;
+  // CFL number). true (default): where the flow expands at t^n and the pressure is smooth (Jameson's
+  // second-difference sensor below 0.03, blended linearly) the face velocity is predicted towards
+  // t^{n+1/2} and the face's force and work use P towards P^{n+1/2} = (P^n + P^{n+1})/2 (second
+  // order in time); compressing faces and shocks keep Uintah's levels. Uintah's tube at cfl 0.25:
+  // L1(ρ)/ρ_L 0.00453 -> 0.00397 (Uintah's own: 0.0042); the 2D Sedov fronts as with false.
+  bool time_centred = true;
   std::array<double, 3> gravity{0, 0, 0}; // [m/s^2]
   // Upper triangle K_mn [kg/(m^3 s)] ordered 01, 02, ..., 12, ...: N(N-1)/2 values (empty = 1e15 all).
   std::vector<double> momentum_exchange;

@@ -20,10 +20,11 @@
 //  4. Face pressure (§1.6): P_f = P_L + (P_R − P_L) ρ_L/(ρ_L + ρ_R), ρ = Σ_m ρ_m (the density
 //     weighted mean written so that a uniform P gives P_f = P exactly).
 //     Time levels: as written (Uintah's), u_f is advanced over the full Δt with P^n and steps 4-5
-//     use P^{n+1}; with IceOptions::time_centred, a face between two expanding cells (∇·u > 0 at
-//     t^n, cell_expands) takes Δt/2 in u*_f (pressure, gravity, face exchange) and P^{n+1/2} =
-//     (P^n + P^{n+1})/2 in P_f, and a cell all of whose faces do takes P^{n+1/2} for its own P
-//     below (second order in time; docs/theory/ice.md §3).
+//     use P^{n+1}; with IceOptions::time_centred (the default), a face of weight w (the smaller
+//     of its two cells' centring_kernel weights: > 0 only where a cell expands at t^n and its
+//     pressure is smooth) takes Δt (1 − w/2) in u*_f (pressure, gravity, face exchange) and
+//     P^{n+1} + (w/2)(P^n − P^{n+1}) in P_f, i.e. Δt/2 and P^{n+1/2} at w = 1 (second order in
+//     time; docs/theory/ice.md §3); the cell's own P below at matching levels.
 //  5. Lagrangian values (§1.7, §1.8), with the weights θ̂_m = θ_m/Σθ (Σθ̂ = 1 to round-off, so the
 //     cell's total pressure force is exactly the telescoping face sum):
 //       m^L   = m + Δm_src
@@ -195,13 +196,13 @@ void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
     }
   }
   if (options.time_centred)
-    dispatch([&](auto dim, auto material_count) { expansion_kernel<decltype(dim)::value, decltype(material_count)::value>(patch); });
+    dispatch([&](auto dim, auto material_count) { centring_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
   dispatch([&](auto dim, auto material_count) { face_velocities_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
 
 // IceOptions::time_centred: whether cell c (local x index i) expands at t^n, i.e. the divergence
 // of the mass-weighted mixture velocity, Σ_faces ±A_f ū_f with ū_f the mean of the two cells'
-// velocities, is positive. A face is time-centred only between two expanding cells: shocks form
+// velocities, exceeds min_flux. A face is time-centred only between two expanding cells: shocks form
 // only where the flow compresses, and there the face keeps Uintah's time levels, whose O(Δt)
 // pressure smoothing (the Δt² term counted twice) is the scheme's shock dissipation, as artificial
 // viscosity acts only where ∇·u < 0 (von Neumann & Richtmyer, J. Appl. Phys. 21:232, 1950;
@@ -210,7 +211,7 @@ void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
 template <int Dim, int N>
 static inline bool cell_expands(std::size_t n, const double* const* rho, const double* const (*vel)[max_materials],
                                 const double* sum_rho, const double* const* area, const std::size_t* stride, std::size_t c,
-                                int i) {
+                                int i, double min_flux) {
   auto mixture = [&](int a, std::size_t x) {
     if constexpr (N == 1) {
       (void)n, (void)rho, (void)sum_rho;
@@ -227,13 +228,26 @@ static inline bool cell_expands(std::size_t n, const double* const* rho, const d
     const double lo = area[a][i], hi = area[a][a == 0 ? i + 1 : i];
     flux += hi * (uc + mixture(a, c + stride[a])) - lo * (mixture(a, c - stride[a]) + uc);
   }
-  return flux > 0.0;
+  return flux > min_flux;
 }
 
-// patch.expands over the interior cells and one ghost layer on each active axis (corners
-// included; the kernels read the interior and the face neighbours), once per step from t^n.
+// The time-centring weight of each cell (patch.centring), from t^n, over the interior cells and one
+// ghost layer on each active axis (corners included; the kernels read the interior cells and
+// their face neighbours), once per step:
+//   w = max(0, 1 − ν/ν_0) where the cell expands (cell_expands), else 0, with Jameson's pressure
+//   sensor ν = Σ_a |P_+ − 2P + P_−| / Σ_a (|P_+| + 2|P| + |P_−|) (Jameson, Schmidt & Turkel,
+//   AIAA 81-1259, 1981: O(Δx²) in smooth flow, O(1) at a shock), ν_0 = centring_sensor_limit.
+// A face takes the smaller weight of its two cells. Why the sensor (docs/theory/ice.md §3): with
+// expansion alone, the faces just behind a strong front (expanding, but with the front's steep
+// pressure profile) lost Uintah's smoothing in a pattern that depends on the front's angle to the
+// grid, and the 2D Sedov fronts ran ahead along the axes (r-z 100²: +2.5 Δx at the pole); the
+// rarefactions the centring is for are smooth. Expansion counts only above the equilibration's
+// tolerance on Σθ per step (Δt Σ ±A ū / V): a uniform flow's round-off divergence otherwise
+// switched faces at random and doubled its pressure noise at outflow faces.
+constexpr double centring_sensor_limit = 0.03;
+
 template <int Dim, int N>
-void IceSolver::Impl::expansion_kernel(PatchData& patch) {
+void IceSolver::Impl::centring_kernel(PatchData& patch, double dt) {
   const PatchLayout& l = patch.layout;
   const std::size_t n = N > 0 ? std::size_t(N) : count();
   const auto& st = patch.state[std::size_t(current)];
@@ -250,13 +264,27 @@ void IceSolver::Impl::expansion_kernel(PatchData& patch) {
     area_x[a] = patch.face_area[a].data() + l.ghosts[0];
     stride_n[a] = std::size_t(l.stride[a]);
   }
-  std::uint8_t* expands = patch.expands.data();
+  double* weight = patch.centring.data();
+  const double* p = patch.pressure[std::size_t(current)].data();
+  // cell_expands' flux is 2 Σ ±A ū (both cells' velocities summed).
+  const double flux_per_volume = 2.0 * options.equilibration_tolerance / dt;
   const int layer[3] = {Dim > 0 ? 1 : 0, Dim > 1 ? 1 : 0, Dim > 2 ? 1 : 0};
   for (int k = -layer[2]; k < l.cells[2] + layer[2]; ++k)
     for (int j = -layer[1]; j < l.cells[1] + layer[1]; ++j)
       for (int i = -layer[0]; i < l.cells[0] + layer[0]; ++i) {
         const std::size_t c = std::size_t(l.local(i, j, k));
-        expands[c] = cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, c, i) ? 1 : 0;
+        double w = 0.0;
+        if (cell_expands<Dim, N>(n, rho_n, vel_n, sum_rho, area_x, stride_n, c, i, flux_per_volume * patch.cell_volume[c])) {
+          double curvature = 0.0, level = 0.0;
+          for (int a = 0; a < Dim; ++a) {
+            const double lo = p[c - stride_n[a]], hi = p[c + stride_n[a]];
+            curvature += std::abs(hi - 2.0 * p[c] + lo);
+            level += std::abs(hi) + 2.0 * std::abs(p[c]) + std::abs(lo);
+          }
+          const double sensor = level > 0.0 ? curvature / level : 0.0;
+          w = std::max(0.0, 1.0 - sensor / centring_sensor_limit);
+        }
+        weight[c] = w;
       }
 }
 
@@ -273,7 +301,7 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
   // The interval the face velocity is predicted over: to t^{n+1/2} on time-centred faces (all of
   // its forces, so that a hydrostatic balance stays exact), else Uintah's full step.
   const bool time_centred = options.time_centred;
-  const std::uint8_t* expands = patch.expands.data();
+  const double* centring = patch.centring.data();
   for (int a = 0; a < Dim; ++a) {
     const std::size_t ax = std::size_t(a);
     const std::int64_t s = l.stride[ax];
@@ -329,9 +357,10 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
           }
           // Outflow faces too: their ghosts are advanced as outgoing waves (ice_outflow.cpp).
           const double dp = (pressure[f] - pressure[L]) / dx;
-          // Time-centred between two expanding cells.
-          const bool centred = time_centred && expands[L] && expands[f];
-          const double dt_face = centred ? 0.5 * dt : dt;
+          // Time-centred with the smaller weight of its two cells (centring_kernel): predicted over
+          // Δt (1 − w/2), to t^{n+1/2} at w = 1.
+          const double w_face = time_centred ? std::min(centring[L], centring[f]) : 0.0;
+          const double dt_face = w_face > 0.0 ? dt * (1.0 - 0.5 * w_face) : dt;
           double ustar[max_materials], vbar[max_materials];
           for (std::size_t m = 0; m < n; ++m) {
             const double rl = rho[m][L], rr = rho[m][f];
@@ -457,11 +486,13 @@ static inline double face_pressure(const double* p, const double* rho, const std
   return p[L] + (p[R] - p[L]) * (rho[L] / (rho[L] + rho[R]));
 }
 
-// The same at P^{n+1/2} = (P^n + P^{n+1})/2 (time-centred faces, cell_expands), from the two
-// cell pressures at each end (P_f is linear in the cell pressures, so this is P_f of the mean).
-static inline double face_pressure_mid(const double* p_old, const double* p_new, const double* rho, const std::uint8_t* blocked,
-                                       std::size_t L, std::size_t R) {
-  const double pl = 0.5 * (p_old[L] + p_new[L]), pr = 0.5 * (p_old[R] + p_new[R]);
+// The same at P^{n+1} + (w/2)(P^n − P^{n+1}), P^{n+1/2} at w = 1 (time-centred faces of weight w,
+// centring_kernel), from the two cell pressures at each end (P_f is linear in the cell pressures).
+static inline double face_pressure_at(const double* p_old, const double* p_new, const double* rho, const std::uint8_t* blocked,
+                                      std::size_t L, std::size_t R, double w) {
+  if (!(w > 0.0)) return face_pressure(p_new, rho, blocked, L, R);
+  const double h = 0.5 * w;
+  const double pl = p_new[L] + h * (p_old[L] - p_new[L]), pr = p_new[R] + h * (p_old[R] - p_new[R]);
   if (blocked[L] || blocked[R]) return blocked[L] ? (blocked[R] ? 0.0 : pr) : pl;
   return pl + (pr - pl) * (rho[L] / (rho[L] + rho[R]));
 }
@@ -529,7 +560,7 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   const double* sum_rho = single ? st[0].bulk_density.data() : patch.sum_density.data();
   const double* old_p = patch.pressure[cur].data();
   const bool time_centred = options.time_centred;
-  const std::uint8_t* expands_at = patch.expands.data();  // cell_expands, per cell (expansion_kernel)
+  const double* centring = patch.centring.data();  // per cell (centring_kernel)
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const double* heat = heat_exchange.data();
@@ -580,18 +611,21 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         }
         if (blocked[c]) continue;
         const double volume = patch.cell_volume[c];
-        // The face pressures of the forces and the work: P^{n+1/2} on time-centred faces, else
-        // P^{n+1}; the cell's own pressure (the r-z hoop force, the p dV partition) at P^{n+1/2}
-        // only if all its faces are, so that a uniform pressure still exerts no force.
-        bool centred_lo[Dim], centred_hi[Dim];
-        const bool expands = time_centred && expands_at[c];
-        bool cell_centred = expands;
+        // The face pressures of the forces and the work at each face's level (weight w_f: P^{n+1}
+        // at 0, P^{n+1/2} at 1); the r-z hoop force takes the cell's P at the level of each radial
+        // face it is paired with, so that a uniform pressure exerts no force at any weights; the
+        // p dV partition the cell's P at its smallest face weight.
+        double centred_lo[Dim], centred_hi[Dim];
+        const double w_cell = time_centred ? centring[c] : 0.0;
+        double w_min = w_cell;
         for (int a = 0; a < Dim; ++a) {
-          centred_lo[a] = expands && expands_at[c - stride[a]];
-          centred_hi[a] = expands && expands_at[c + stride[a]];
-          cell_centred = cell_centred && centred_lo[a] && centred_hi[a];
+          centred_lo[a] = w_cell > 0.0 ? std::min(centring[c - stride[a]], w_cell) : 0.0;
+          centred_hi[a] = w_cell > 0.0 ? std::min(w_cell, centring[c + stride[a]]) : 0.0;
+          w_min = std::min({w_min, centred_lo[a], centred_hi[a]});
         }
-        const double pc = cell_centred ? 0.5 * (old_p[c] + new_p[c]) : new_p[c];
+        auto cell_pressure_at = [&](double w) { return w > 0.0 ? new_p[c] + 0.5 * w * (old_p[c] - new_p[c]) : new_p[c]; };
+        const double pc = cell_pressure_at(w_min);
+        const double pc_lo = cell_pressure_at(centred_lo[0]), pc_hi = cell_pressure_at(centred_hi[0]);
         const double sum_d = patch.divergence[c];
         const double sum_tk = patch.sum_theta_kappa[c];
         double sum_theta = 0.0, mass_volume = 0.0;
@@ -606,13 +640,11 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           area_hi[a] = area[a][a == 0 ? i + 1 : i];
           const int along = a == 0 ? i : a == 1 ? j : k;
           const std::size_t below = c - stride[a];
-          // The face below was computed by the cell below with the same time level (a face is
-          // time-centred only between two expanding cells: the same flag from either side).
+          // The face below was computed by the cell below with the same time level (the face's
+          // weight is the smaller of its two cells': the same from either side).
           if (along > 0 && !blocked[below]) pf_lo[a] = a == 0 ? pf_carry : a == 1 ? pf_row[i] : pf_plane[plane_index];
-          else pf_lo[a] = centred_lo[a] ? face_pressure_mid(old_p, new_p, sum_rho, blocked, below, c)
-                                        : face_pressure(new_p, sum_rho, blocked, below, c);
-          pf_hi[a] = centred_hi[a] ? face_pressure_mid(old_p, new_p, sum_rho, blocked, c, c + stride[a])
-                                   : face_pressure(new_p, sum_rho, blocked, c, c + stride[a]);
+          else pf_lo[a] = face_pressure_at(old_p, new_p, sum_rho, blocked, below, c, centred_lo[a]);
+          pf_hi[a] = face_pressure_at(old_p, new_p, sum_rho, blocked, c, c + stride[a], centred_hi[a]);
         }
         pf_carry = pf_hi[0];
         if constexpr (Dim > 1) pf_row[i] = pf_hi[1];
@@ -633,7 +665,7 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
             ke += u * u;
             gu += gv[std::size_t(a)] * m0 * u;
             double force;
-            if (axisymmetric && a == 0) force = -dt * weight * (area_hi[0] * (pf_hi[0] - pc) - area_lo[0] * (pf_lo[0] - pc));
+            if (axisymmetric && a == 0) force = -dt * weight * (area_hi[0] * (pf_hi[0] - pc_hi) - area_lo[0] * (pf_lo[0] - pc_lo));
             else force = -dt * weight * area_lo[a] * (pf_hi[a] - pf_lo[a]);
             double p_new = m0 * u + force + m0 * gv[std::size_t(a)] * dt;
             if (sources_on) p_new += x.momentum[a][c];

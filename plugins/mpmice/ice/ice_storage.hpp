@@ -83,10 +83,10 @@ struct PatchData {
   Field sum_theta_kappa;                             // Σ θκ
   Field divergence;                                  // Σ_m D_m: net material volume inflow over the step [m^3]
   Field energy_correction;                           // Σ_m (E^flux − E^L): added after advection by mass fraction
-  // IceOptions::time_centred: 1 where the cell's mixture velocity expands at t^n (cell_expands,
-  // ice_step.cpp), over the interior and one ghost layer; set once per step, read by the face
-  // velocities and the Lagrangian values.
-  std::vector<std::uint8_t> expands;
+  // IceOptions::time_centred: each cell's weight w in [0, 1] of the time-centred levels (0 where it
+  // compresses or sits in a shock, centring_kernel in ice_step.cpp), over the interior and one
+  // ghost layer; set once per step, read by the face velocities and the Lagrangian values.
+  Field centring;
   std::vector<double> row_dp_drho, row_dp_de;        // one row of EOS derivatives (single-material path)
   // P_f of the high y faces of the previous row and the high z faces of the previous plane (interior
   // cells), so that the Lagrangian kernel computes each face pressure once (ice_step.cpp).
@@ -160,7 +160,7 @@ struct IceSolver::Impl {
   template <class Kernel>
   void dispatch(Kernel&& kernel) const;
   template <int Dim, int N>
-  void expansion_kernel(PatchData& patch);
+  void centring_kernel(PatchData& patch, double dt);
   template <int Dim, int N>
   void face_velocities_kernel(PatchData& patch, double dt);
   template <int Dim, int N>
