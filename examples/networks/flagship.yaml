@@ -37,7 +37,7 @@ description: >
   plate), the vehicle's mass moves as one rigid body under the blast force on that rigid plate,
   the plate's structural damping is one ratio at one frequency, the seats have no dynamics of their own, soil is a fluid
   without strength (Soil-and-Foam on the MPM side: the MPM stage), products from a
-  constant-volume detonation of the whole charge. About 45 s on one core (43 s measured, 20 Dec).
+  constant-volume detonation of the whole charge. About 30 s on one core (26 s measured, 21 Dec).
 nodes:
   - name: plate
     component: bcf.GeometrySource
