@@ -51,7 +51,7 @@ struct IceOptions {
   int advection_order = 2;                // 1 (donor cell) or 2 (limited linear reconstruction)
   // 2D: each face flux also takes the corner (transverse) pieces of its donor region (corner
   // transport upwind; Colella, JCP 87:171, 1990; LeVeque, SIAM J. Numer. Anal. 33:627, 1996;
-  // ice_advect.cpp). false: face-normal slabs only. No effect in 1D and 3D. Off by default: it
+  // ice_advect_corners.cpp). false: face-normal slabs only. No effect in 1D and 3D. Off by default: it
   // doubles the cost of a 2D step for 13-15 % less Sedov front spread at 200^2 (docs/theory/ice.md
   // §5); a smooth flow along the diagonal gains most (order 1 -> 2).
   bool corner_transport = false;
