@@ -7,6 +7,7 @@
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
 #include "ice/limiter.hpp"
+#include "ice/simd_pair.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -116,39 +117,6 @@ void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt) {
 // and x - (+0) are exactly x for every x, signed zeros included, so the sums are bitwise those of
 // skipping the face.
 constexpr int row_chunk = 64;
-
-// Two adjacent faces at once in a pair of doubles (GCC/Clang vector extensions: each lane does
-// exactly the scalar IEEE operations, comparisons give lane masks, `mask ? x : y` selects).
-using Pair = double __attribute__((vector_size(16)));
-using PairMask = std::int64_t __attribute__((vector_size(16)));
-
-inline Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
-
-inline Pair abs_pair(Pair x) {  // std::abs: the sign bit cleared
-  PairMask bits;
-  std::memcpy(&bits, &x, sizeof x);
-  bits &= PairMask{INT64_MAX, INT64_MAX};
-  std::memcpy(&x, &bits, sizeof x);
-  return x;
-}
-
-// limited_difference() lane by lane: the same operations, its branches as selects
-// (std::min(x, y) is y < x ? y : x).
-inline Pair limited_difference_pair(Pair a, Pair b) {
-  const Pair zero = {0.0, 0.0};
-  const Pair c = abs_pair(0.5 * (a + b)), abs_a = abs_pair(a), abs_b = abs_pair(b);
-  const Pair smaller = abs_b < abs_a ? abs_b : abs_a;
-  const Pair twice = 2.0 * smaller;
-  const Pair m = twice < c ? twice : c;
-  const Pair signed_m = a > zero ? m : -m;
-  return a * b <= zero ? zero : signed_m;
-}
 
 // face_normal_flux<Dim, true, false> for faces t and t + 1 of a chunk starting at cell index
 // base, into the chunk's receiver (in) and donor-side (out) buffers.

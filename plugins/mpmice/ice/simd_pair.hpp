@@ -1,0 +1,42 @@
+#pragma once
+// Two doubles in one SSE2 register (GCC/Clang vector extensions), for the kernels that compute two
+// adjacent faces or cells at once: each lane does exactly the scalar IEEE operations, comparisons
+// give lane masks and `mask ? x : y` selects, so a paired loop is bitwise its scalar form. Shared
+// by the advection (ice_advect.cpp) and the Lagrangian phase (ice_lagrangian.cpp).
+#include <cstdint>
+#include <cstring>
+
+namespace bcf::mpmice {
+
+using Pair = double __attribute__((vector_size(16)));
+using PairMask = std::int64_t __attribute__((vector_size(16)));
+
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
+inline Pair abs_pair(Pair x) {  // std::abs: the sign bit cleared
+  PairMask bits;
+  std::memcpy(&bits, &x, sizeof x);
+  bits &= PairMask{INT64_MAX, INT64_MAX};
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+// limited_difference() lane by lane: the same operations, its branches as selects
+// (std::min(x, y) is y < x ? y : x).
+inline Pair limited_difference_pair(Pair a, Pair b) {
+  const Pair zero = {0.0, 0.0};
+  const Pair c = abs_pair(0.5 * (a + b)), abs_a = abs_pair(a), abs_b = abs_pair(b);
+  const Pair smaller = abs_b < abs_a ? abs_b : abs_a;
+  const Pair twice = 2.0 * smaller;
+  const Pair m = twice < c ? twice : c;
+  const Pair signed_m = a > zero ? m : -m;
+  return a * b <= zero ? zero : signed_m;
+}
+
+}  // namespace bcf::mpmice
