@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # ice_traffic.sh — the memory traffic of an ICE step, measured in a simulated cache hierarchy.
 #
-# What it runs: a small driver (below, compiled against build/release's static mpmice libraries)
-# that sets up ice_bench's explosion problem (bench/ice_bench.cpp: the same grid, materials,
-# vortex and patches; the driver includes that file to share them) on one thread and advances it
-# K or K + 2 steps. Each configuration runs under valgrind's cache simulator twice per cache model
+# What it runs: a small driver (bench/ice_step_driver.cpp, compiled against build/release's
+# static mpmice libraries) that sets up ice_bench's explosion problem (bench/ice_bench.cpp: the
+# same grid, materials, vortex and patches; the driver includes that file to share them) on one
+# thread and advances it K or K + 2 steps. Each configuration runs under valgrind's cache simulator twice per cache model
 # (K and K + 2 steps), so that the set-up and the first steps' cold misses cancel in the
 # difference: the traffic of two steady steps. Two cache models, those of this machine's cores
 # (AMD EPYC: L1d 32 KiB 8-way, L2 1 MiB 8-way per core, L3 32 MiB 16-way shared, 64 B lines),
@@ -60,39 +60,8 @@ if [ -n "${KEEP:-}" ]; then
 else
   work=$(mktemp -d /tmp/ice_traffic.XXXXXX) && trap 'rm -rf "$work"' EXIT
 fi
-cat > "$work/driver.cpp" <<'EOF'
-// ice_bench's explosion (its main renamed away) advanced a given number of steps on one thread.
-#define main ice_bench_main
-#include "ice_bench.cpp"
-#undef main
-#include <cstdio>
-#include <cstdlib>
-
-int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: driver dim n materials steps corners\n");
-    return 2;
-  }
-  const int dimension = std::atoi(argv[1]), n = std::atoi(argv[2]), materials = std::atoi(argv[3]);
-  const int steps = std::atoi(argv[4]);
-  const auto grid = box(dimension, n);
-  std::vector<bcf::mpmice::MaterialSpec> specs;
-  for (int m = 0; m < materials; ++m) {
-    const Gas& gas = kGases[static_cast<std::size_t>(m)];
-    specs.push_back({gas.name, ideal_gas(gas, kAmbientDensity), gas.cv});
-  }
-  bcf::mpmice::IceOptions options;  // as ice_bench's, on one thread
-  options.threads = 1;
-  options.corner_transport = std::atoi(argv[5]) != 0;
-  options.patch_cells = dimension == 2 ? std::array<int, 3>{64, 64, 1} : std::array<int, 3>{32, 32, 32};
-  IceSolver solver(grid, std::move(specs), options);
-  solver.initialize(explosion(grid, materials));
-  for (int s = 0; s < steps; ++s) solver.advance(solver.stable_time_step());
-  std::printf("cells %lld steps %d time %.9e\n", static_cast<long long>(grid.cell_count()), steps, solver.time());
-}
-EOF
 g++ -std=c++20 -O3 -DNDEBUG -fopenmp -I"$root/bench" -I"$root/plugins/mpmice" -I"$root/framework/include" \
-  -I"$build/framework/include" -isystem "$build/idl/generated" "$work/driver.cpp" -o "$work/driver" \
+  -I"$build/framework/include" -isystem "$build/idl/generated" "$root/bench/ice_step_driver.cpp" -o "$work/driver" \
   -Wl,-rpath,"$build/lib" "$build/plugins/mpmice/libbcf_mpmice_ice.a" "$build/plugins/mpmice/libbcf_mpmice_eos.a" \
   "$build/lib/libbcf-sdk.so" -lbenchmark -lyaml-cpp
 
