@@ -26,6 +26,11 @@ if(TARGET bcf_mpmice_ice AND TARGET bcf_mpmice_eos)
   target_link_libraries(ice_bench PRIVATE bcf_mpmice_core benchmark::benchmark)
   set_target_properties(ice_bench PROPERTIES CXX_STANDARD 20)
   bcf_enable_warnings(ice_bench)
+  # A hash of the solver's state after 26 small problems: two builds computing bitwise alike.
+  add_executable(ice_fingerprint ice_fingerprint.cpp)
+  target_link_libraries(ice_fingerprint PRIVATE bcf_mpmice_core)
+  set_target_properties(ice_fingerprint PROPERTIES CXX_STANDARD 20)
+  bcf_enable_warnings(ice_fingerprint)
 endif()
 
 # The explicit FE solver's element updates per second (hexahedra and shells, elastic and
