@@ -24,6 +24,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/bench/cloverleaf_deck.sh"
 build=${BUILD:-$root/build/release}
 K=${K:-5}
 configs=("$@")
@@ -78,24 +79,8 @@ for config in "${configs[@]}"; do
   report "ICE $config" "$work/ice.$config.$K.out" "$work/ice.$config.$((K + 10)).out" $((10 * n ** dim * materials))
   if [ -n "${CLOVERLEAF:-}" ] && [ "$dim" = 2 ] && [ "$materials" = 1 ]; then
     for steps in "$K" $((K + 10)); do
-      deck="$work/clover.$n.$steps" && mkdir -p "$deck"
-      # clover_bm.in's two states on an n² grid of the same 10 x 10 box.
-      cat > "$deck/clover.in" <<DECK
-*clover
- state 1 density=0.2 energy=1.0
- state 2 density=1.0 energy=2.5 geometry=rectangle xmin=0.0 xmax=5.0 ymin=0.0 ymax=2.0
- x_cells=$n
- y_cells=$n
- xmin=0.0
- ymin=0.0
- xmax=10.0
- ymax=10.0
- initial_timestep=0.04
- timestep_rise=1.5
- max_timestep=0.04
- end_step=$steps
-*endclover
-DECK
+      deck="$work/clover.$n.$steps"
+      write_cloverleaf_deck "$deck" "$n" "$steps"
       (cd "$deck" && OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$deck/callgrind.out" \
         "$CLOVERLEAF" > run.log 2>&1) || { echo "ice_instructions: CloverLeaf failed, see $deck/run.log" >&2; exit 1; }
     done

@@ -34,12 +34,15 @@
 #
 # Usage: bench/ice_traffic.sh [dim:n:materials:corners ...]   (default: the list below)
 #   env BUILD (build/release), K (1: steps of the shorter run), MODELS ("L3 L2"),
-#   KEEP (a folder: keep the driver and the logs there)
+#   KEEP (a folder: keep the driver and the logs there), CLOVERLEAF (a built clover_leaf binary:
+#   the same measurement of CloverLeaf, one thread, on an n² copy of its benchmark deck, for each
+#   2D one-material configuration)
 # The simulator runs 100-150 times slower than native: the default list takes about an hour on
 # one core (2D 1024² alone 10-20 minutes; MODELS=L3 halves it). Not part of the build or the tests; needs valgrind (Debian package valgrind).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/bench/cloverleaf_deck.sh"
 build=${BUILD:-$root/build/release}
 K=${K:-1}
 MODELS=${MODELS:-L3 L2}
@@ -51,6 +54,9 @@ if [ ${#configs[@]} -eq 0 ]; then
   configs=(2:256:1:0 2:1024:1:0 2:512:3:0 3:64:1:0 3:64:3:0)
 fi
 command -v valgrind >/dev/null || { echo "ice_traffic: valgrind not found (apt-get install valgrind)" >&2; exit 1; }
+if [ -n "${CLOVERLEAF:-}" ] && [ ! -x "$CLOVERLEAF" ]; then
+  echo "ice_traffic: CLOVERLEAF=$CLOVERLEAF is not an executable" >&2; exit 1
+fi
 for lib in libbcf_mpmice_ice.a libbcf_mpmice_eos.a; do
   [ -f "$build/plugins/mpmice/$lib" ] || { echo "ice_traffic: $build/plugins/mpmice/$lib missing: build it first" >&2; exit 1; }
 done
@@ -68,27 +74,54 @@ g++ -std=c++20 -O3 -DNDEBUG -fopenmp -I"$root/bench" -I"$root/plugins/mpmice" -I
 # Cache models: name, LL geometry (size,associativity,line).
 declare -A ll=([L3]=33554432,16,64 [L2]=1048576,8,64)
 
-# One simulated run: prints the data read fills, write fills and write-backs of the last level
-# (callgrind events DLmr, DLmw and ILdmr + DLdmr + DLdmw, the misses that evicted a dirty line).
-run_one() {  # model dim n materials steps corners
-  local out="$work/$1.$2.$3.$4.$5.$6.callgrind"
-  valgrind --tool=callgrind --cache-sim=yes --simulate-wb=yes --I1=32768,8,64 --D1=32768,8,64 --LL="${ll[$1]}" \
-    --callgrind-out-file="$out" "$work/driver" "$2" "$3" "$4" "$5" "$6" > "$out.log" 2>&1 ||
-    { echo "ice_traffic: the run failed, see $out.log" >&2; return 1; }
+# The data read fills, write fills and write-backs of the last level in a callgrind file (events
+# DLmr, DLmw and ILdmr + DLdmr + DLdmw, the misses that evicted a dirty line).
+last_level_counts() {
   awk '/^events:/ { for (i = 2; i <= NF; ++i) col[$i] = i - 1 }
-       /^summary:/ { print $(col["DLmr"] + 1), $(col["DLmw"] + 1), $(col["ILdmr"] + 1) + $(col["DLdmr"] + 1) + $(col["DLdmw"] + 1) }' "$out"
+       /^summary:/ { print $(col["DLmr"] + 1), $(col["DLmw"] + 1), $(col["ILdmr"] + 1) + $(col["DLdmr"] + 1) + $(col["DLdmw"] + 1) }' "$1"
+}
+simulate() {  # model out-file program args...
+  local model=$1 out=$2 && shift 2
+  OMP_NUM_THREADS=1 valgrind --tool=callgrind --cache-sim=yes --simulate-wb=yes --I1=32768,8,64 --D1=32768,8,64 \
+    --LL="${ll[$model]}" --callgrind-out-file="$out" "$@" > "$out.log" 2>&1
 }
 
-printf '%-12s %-3s %12s %12s %12s %12s\n' config LL "read fills" "write fills" write-backs total
+# One simulated run of the driver: prints its last level's counts.
+run_one() {  # model dim n materials steps corners
+  local out="$work/$1.$2.$3.$4.$5.$6.callgrind"
+  simulate "$1" "$out" "$work/driver" "$2" "$3" "$4" "$5" "$6" || { echo "ice_traffic: the run failed, see $out.log" >&2; return 1; }
+  last_level_counts "$out"
+}
+
+# One simulated run of CloverLeaf on an n² copy of its benchmark deck (bench/cloverleaf_deck.sh).
+run_cloverleaf() {  # model n steps
+  local deck="$work/clover.$1.$2.$3"
+  write_cloverleaf_deck "$deck" "$2" "$3"
+  (cd "$deck" && simulate "$1" "$deck/callgrind.out" "$CLOVERLEAF") ||
+    { echo "ice_traffic: CloverLeaf failed, see $deck/callgrind.out.log" >&2; return 1; }
+  last_level_counts "$deck/callgrind.out"
+}
+
+# Bytes per update of the difference of two runs' counts, one table row.
+row() {  # label model r0 w0 b0 r2 w2 b2 updates
+  awk -v c="$1" -v m="$2" -v r0="$3" -v w0="$4" -v b0="$5" -v r2="$6" -v w2="$7" -v b2="$8" -v u="$9" 'BEGIN {
+    r = (r2 - r0) * 64 / u; w = (w2 - w0) * 64 / u; b = (b2 - b0) * 64 / u
+    printf "%-14s %-3s %12.1f %12.1f %12.1f %12.1f\n", c, m, r, w, b, r + w + b }'
+}
+
+printf '%-14s %-3s %12s %12s %12s %12s\n' config LL "read fills" "write fills" write-backs total
 for config in "${configs[@]}"; do
   IFS=: read -r dim n materials corners <<< "$config"
   cells=$((n ** dim))
   for model in $MODELS; do
     read -r r0 w0 b0 < <(run_one "$model" "$dim" "$n" "$materials" "$K" "$corners")
     read -r r2 w2 b2 < <(run_one "$model" "$dim" "$n" "$materials" $((K + 2)) "$corners")
-    awk -v r0="$r0" -v w0="$w0" -v b0="$b0" -v r2="$r2" -v w2="$w2" -v b2="$b2" -v u="$((2 * cells * materials))" \
-      -v c="$config" -v m="$model" 'BEGIN {
-        r = (r2 - r0) * 64 / u; w = (w2 - w0) * 64 / u; b = (b2 - b0) * 64 / u
-        printf "%-12s %-3s %12.1f %12.1f %12.1f %12.1f\n", c, m, r, w, b, r + w + b }'
+    row "$config" "$model" "$r0" "$w0" "$b0" "$r2" "$w2" "$b2" $((2 * cells * materials))
+    if [ -n "${CLOVERLEAF:-}" ] && [ "$dim" = 2 ] && [ "$materials" = 1 ]; then
+      # CloverLeaf's first step differs from the later ones (its initial time step), so K + 1.
+      read -r r0 w0 b0 < <(run_cloverleaf "$model" "$n" $((K + 1)))
+      read -r r2 w2 b2 < <(run_cloverleaf "$model" "$n" $((K + 3)))
+      row "clover ${n}x$n" "$model" "$r0" "$w0" "$b0" "$r2" "$w2" "$b2" $((2 * cells))
+    fi
   done
 done
