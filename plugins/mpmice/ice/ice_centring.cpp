@@ -3,11 +3,13 @@
 // header comment; docs/theory/ice.md §3).
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
+#include "ice/simd_lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 namespace bcf::mpmice {
 
@@ -35,78 +37,85 @@ namespace bcf::mpmice {
 // switched faces at random and doubled its pressure noise at outflow faces.
 constexpr double centring_sensor_limit = 0.03;
 
+namespace {
+
+struct CentringInputs {
+  const double* u[3];       // cell velocities by axis
+  const double* area_x[3];  // face areas by axis and local x index (offset by the x ghosts)
+  std::int64_t stride[3];
+  const double *pressure, *volume;
+  double* weight;
+  double flux_per_volume;   // the expansion threshold on 2 Σ ±A ū per unit volume
+};
+
+// The weights of cell c (and c + 1 when T is Pair) at local x index i: the same operations in
+// both widths, the sensor's divisions only where a lane expands (they are selected away elsewhere).
+template <int Dim, class T>
+inline void centring_cells(const CentringInputs& in, std::int64_t c, int i) {
+  const T zero = splat<T>(0.0);
+  T flux = zero;
+  for (int a = 0; a < Dim; ++a) {
+    const std::int64_t s = in.stride[a];
+    const T uc = load_lanes<T>(in.u[a] + c);
+    const T lo = load_lanes<T>(in.area_x[a] + i), hi = load_lanes<T>(in.area_x[a] + (a == 0 ? i + 1 : i));
+    flux += hi * (uc + load_lanes<T>(in.u[a] + c + s)) - lo * (load_lanes<T>(in.u[a] + c - s) + uc);
+  }
+  const auto expands = flux > in.flux_per_volume * load_lanes<T>(in.volume + c);
+  T w = zero;
+  if (any_lane(expands)) {
+    T curvature = zero, level = zero;
+    const T pc = load_lanes<T>(in.pressure + c);
+    for (int a = 0; a < Dim; ++a) {
+      const std::int64_t s = in.stride[a];
+      const T lo = load_lanes<T>(in.pressure + c - s), hi = load_lanes<T>(in.pressure + c + s);
+      if constexpr (std::is_same_v<T, Pair>) {
+        curvature += abs_pair(hi - 2.0 * pc + lo);
+        level += abs_pair(hi) + 2.0 * abs_pair(pc) + abs_pair(lo);
+      } else {
+        curvature += std::abs(hi - 2.0 * pc + lo);
+        level += std::abs(hi) + 2.0 * std::abs(pc) + std::abs(lo);
+      }
+    }
+    const T sensor = level > zero ? curvature / level : zero;
+    const T rise = 1.0 - sensor / centring_sensor_limit;
+    const T limited = zero < rise ? rise : zero;  // std::max(0.0, rise)
+    w = expands ? limited : zero;
+  }
+  store_lanes(in.weight + c, w);
+}
+
+}  // namespace
+
 template <int Dim, int N>
 void IceSolver::Impl::centring_kernel(PatchData& patch, double dt) {
   const PatchLayout& l = patch.layout;
   // The cell velocities: one material's own, else the mixture's (compute_centring).
   const auto& st = patch.state[std::size_t(current)];
-  const double* u[3];
-  for (std::size_t a = 0; a < 3; ++a) u[a] = N == 1 ? st[0].velocity[a].data() : patch.mixture_velocity[a].data();
-  const double* area_x[3];
-  std::size_t stride_n[3];
+  CentringInputs in{};
   for (std::size_t a = 0; a < 3; ++a) {
-    area_x[a] = patch.face_area[a].data() + l.ghosts[0];
-    stride_n[a] = std::size_t(l.stride[a]);
+    in.u[a] = N == 1 ? st[0].velocity[a].data() : patch.mixture_velocity[a].data();
+    in.area_x[a] = patch.face_area[a].data() + l.ghosts[0];
+    in.stride[a] = l.stride[a];
   }
-  double* weight = patch.centring.data();
-  const double* p = patch.pressure[std::size_t(current)].data();
-  const double* volume = patch.cell_volume.data();
-  // The flux below is 2 Σ ±A ū (both cells' velocities summed).
-  const double flux_per_volume = 2.0 * options.equilibration_tolerance / dt;
+  in.weight = patch.centring.data();
+  in.pressure = patch.pressure[std::size_t(current)].data();
+  in.volume = patch.cell_volume.data();
+  // The flux is 2 Σ ±A ū (both cells' velocities summed).
+  in.flux_per_volume = 2.0 * options.equilibration_tolerance / dt;
   const int layer[3] = {Dim > 0 ? 1 : 0, Dim > 1 ? 1 : 0, Dim > 2 ? 1 : 0};
   for (int k = -layer[2]; k < l.cells[2] + layer[2]; ++k)
     for (int j = -layer[1]; j < l.cells[1] + layer[1]; ++j) {
       const std::int64_t row = l.local(0, j, k);
-      for (int i = -layer[0]; i < l.cells[0] + layer[0]; ++i) {
-        const std::size_t c = std::size_t(row + i);
-        double flux = 0.0;
-        for (int a = 0; a < Dim; ++a) {
-          const double uc = u[a][c];
-          const double lo = area_x[a][i], hi = area_x[a][a == 0 ? i + 1 : i];
-          flux += hi * (uc + u[a][c + stride_n[a]]) - lo * (u[a][c - stride_n[a]] + uc);
-        }
-        double w = 0.0;
-        // The sensor's two divisions only where the cell expands (a branch-free form that computes
-        // them everywhere was slower: GCC 12 does not vectorise it).
-        if (flux > flux_per_volume * volume[c]) {
-          double curvature = 0.0, level = 0.0;
-          for (int a = 0; a < Dim; ++a) {
-            const double lo = p[c - stride_n[a]], hi = p[c + stride_n[a]];
-            curvature += std::abs(hi - 2.0 * p[c] + lo);
-            level += std::abs(hi) + 2.0 * std::abs(p[c]) + std::abs(lo);
-          }
-          const double sensor = level > 0.0 ? curvature / level : 0.0;
-          w = std::max(0.0, 1.0 - sensor / centring_sensor_limit);
-        }
-        weight[c] = w;
-      }
+      const int end = l.cells[0] + layer[0];
+      int i = -layer[0];
+      for (; i + 2 <= end; i += 2) centring_cells<Dim, Pair>(in, row + i, i);
+      if (i < end) centring_cells<Dim, double>(in, row + i, i);
     }
 }
 
 void IceSolver::Impl::compute_centring(PatchData& patch, double dt) {
-  // Several materials: the mixture velocity Σ_m ρ_m u_m / Σ_m ρ_m (0 where Σρ = 0) of every cell
-  // once (patch.sum_density is set), instead of once per cell and face neighbour in the kernel.
-  const std::size_t n = count();
-  if (n > 1) {
-    const auto& st = patch.state[std::size_t(current)];
-    const double* sum = patch.sum_density.data();
-    const std::size_t size = std::size_t(patch.layout.size);
-    for (int a = 0; a < dimension(); ++a) {
-      double* mix = patch.mixture_velocity[std::size_t(a)].data();
-      const double* rho0 = st[0].bulk_density.data();
-      const double* vel0 = st[0].velocity[std::size_t(a)].data();
-      for (std::size_t c = 0; c < size; ++c) mix[c] = 0.0 + rho0[c] * vel0[c];
-      for (std::size_t m = 1; m < n; ++m) {
-        const double* rho = st[m].bulk_density.data();
-        const double* vel = st[m].velocity[std::size_t(a)].data();
-        for (std::size_t c = 0; c < size; ++c) mix[c] += rho[c] * vel[c];
-      }
-      for (std::size_t c = 0; c < size; ++c) {
-        const double mean = mix[c] / sum[c];  // unconditional, so the loop vectorises
-        mix[c] = sum[c] > 0.0 ? mean : 0.0;
-      }
-    }
-  }
+  // Several materials: the kernel reads the mixture velocity of every cell, which
+  // compute_face_velocities (ice_step.cpp) set together with Σρ, in one pass over the patch.
   dispatch([&](auto dim, auto material_count) { centring_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
 

@@ -87,6 +87,7 @@
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
 #include "ice/limiter.hpp"
+#include "ice/simd_lanes.hpp"
 #include "ice/small_solve.hpp"
 
 #include <algorithm>
@@ -159,18 +160,149 @@ void IceSolver::Impl::compute_sources(double dt) {
   }
 }
 
+namespace {
+
+// One material, no sources, no blocked cell in the patch: the face velocities two faces at a time.
+// θ_f = 1 on every open face: with one material θ is exactly 1.0 in every open cell. Where it is
+// set: initialize() stores θ/Σθ = θ/θ = 1.0 and equilibrates; equilibrate_row writes 1.0 (its
+// one-material path) or `filled`, which stays 1.0 unless two or more materials are present;
+// ghosts are copies or mirrors of such cells, outflow ghosts follow 1 + ν (1 − 1) = 1
+// (ice_outflow.cpp), and restore_state() loads what save_state() wrote. Only the sources change
+// the step's fractions (step_fraction: θ + ΔV_src/V). So the generic kernel's upwind value is 1.0
+// and its limited slope is limited_difference(0, 0) = 0, giving θ_f = 1.0 + 0 · offset = 1.0
+// bitwise: the reconstruction is skipped. The test mpmice_ice_single_fraction_test checks the
+// premise (θ = 1.0 in every open cell after steps with walls, outflow and the axis).
+struct SingleMaterialFaces {
+  const double *pressure, *rho, *rho_mat, *centring;
+  const double* vel[3];
+  double *face_u[3], *face_theta[3];
+  std::int64_t stride[3];
+  double spacing[3], gravity[3];
+  double dt;
+  bool time_centred;
+};
+
+// Open faces f (and f + 1 when T is Pair) on axis A, low neighbour L = f − stride: the generic
+// kernel's `face` for one material, operation for operation (so bitwise the same).
+template <int A, class T>
+inline void single_material_open_faces(const SingleMaterialFaces& in, std::int64_t f) {
+  const std::int64_t L = f - in.stride[A];
+  const T zero = splat<T>(0.0);
+  const T dp = (load_lanes<T>(in.pressure + f) - load_lanes<T>(in.pressure + L)) / in.spacing[A];
+  T dt_face = splat<T>(in.dt);  // = Δt (1 − w/2) at w = 0, bitwise
+  if (in.time_centred) {
+    const T wl = load_lanes<T>(in.centring + L), wr = load_lanes<T>(in.centring + f);
+    const T w_face = wr < wl ? wr : wl;  // std::min(w_L, w_R)
+    dt_face = in.dt * (1.0 - 0.5 * w_face);
+  }
+  const T rl = load_lanes<T>(in.rho + L), rr = load_lanes<T>(in.rho + f);
+  const T vl = 1.0 / load_lanes<T>(in.rho_mat + L), vr = 1.0 / load_lanes<T>(in.rho_mat + f);
+  const T ul = load_lanes<T>(in.vel[A] + L), ur = load_lanes<T>(in.vel[A] + f);
+  const T vbar = 2.0 * vl * vr / (vl + vr);
+  const T sum = rl + rr;
+  const T ustar = (rl * ul + rr * ur) / sum - dt_face * vbar * dp + dt_face * in.gravity[A];
+  store_lanes(in.face_u[A] + f, sum > zero ? ustar : zero);
+  store_lanes(in.face_theta[A] + f, splat<T>(1.0));
+}
+
+// `count` faces on axis A from f on, along x: open (computed) or walls (u_f = θ_f = 0).
+template <int A>
+inline void single_material_face_run(const SingleMaterialFaces& in, std::int64_t f, int count, bool wall) {
+  if (wall) {
+    std::fill(in.face_u[A] + f, in.face_u[A] + f + count, 0.0);
+    std::fill(in.face_theta[A] + f, in.face_theta[A] + f + count, 0.0);
+    return;
+  }
+  int i = 0;
+  for (; i + 2 <= count; i += 2) single_material_open_faces<A, Pair>(in, f + i);
+  if (i < count) single_material_open_faces<A, double>(in, f + i);
+}
+
+}  // namespace
+
+// The faces of a patch without blocked cells with one material and no sources: row by row (x
+// faces of the row, then the low y and z faces of its cells; the extra row j = cells_y and plane
+// k = cells_z give the high ones), so that a row's values are read while in L1.
+template <int Dim>
+void IceSolver::Impl::single_material_face_velocities(PatchData& patch, double dt) {
+  const PatchLayout& l = patch.layout;
+  const std::size_t cur = std::size_t(current);
+  const MaterialState& st = patch.state[cur][0];
+  MaterialWork& work = patch.work[0];
+  SingleMaterialFaces in{};
+  in.pressure = patch.pressure[cur].data();
+  in.rho = st.bulk_density.data();
+  in.rho_mat = st.material_density.data();
+  in.centring = patch.centring.data();
+  for (std::size_t a = 0; a < 3; ++a) {
+    in.vel[a] = st.velocity[a].data();
+    in.face_u[a] = work.face_velocity[a].data();
+    in.face_theta[a] = work.face_fraction[a].data();
+    in.stride[a] = l.stride[a];
+    in.spacing[a] = grid.spacing[a];
+    in.gravity[a] = options.gravity[a];
+  }
+  in.dt = dt;
+  in.time_centred = options.time_centred;
+  // A face on the domain's boundary at global index `index` along axis a is a wall when that side reflects.
+  auto wall_at = [&](int a, int index) {
+    return (index == 0 && reflecting(a, 0)) || (index == grid.cells[std::size_t(a)] && reflecting(a, 1));
+  };
+  const int cells_x = l.cells[0];
+  const bool wall_x_lo = wall_at(0, l.first[0]), wall_x_hi = wall_at(0, l.first[0] + cells_x);
+  const int hi_y = Dim > 1 ? l.cells[1] + 1 : l.cells[1], hi_z = Dim > 2 ? l.cells[2] + 1 : l.cells[2];
+  for (int k = 0; k < hi_z; ++k)
+    for (int j = 0; j < hi_y; ++j) {
+      const std::int64_t row = l.local(0, j, k);
+      const bool wall_y = wall_at(1, j + l.first[1]), wall_z = wall_at(2, k + l.first[2]);
+      if (j < l.cells[1] && k < l.cells[2]) {
+        single_material_face_run<0>(in, row, cells_x + 1, false);
+        if (wall_x_lo) single_material_face_run<0>(in, row, 1, true);
+        if (wall_x_hi) single_material_face_run<0>(in, row + cells_x, 1, true);
+        if constexpr (Dim > 1) single_material_face_run<1>(in, row, cells_x, wall_y);
+        if constexpr (Dim > 2) single_material_face_run<2>(in, row, cells_x, wall_z);
+      } else if (j == l.cells[1] && k < l.cells[2]) {
+        if constexpr (Dim > 1) single_material_face_run<1>(in, row, cells_x, wall_y);
+      } else if (k == l.cells[2] && j < l.cells[1]) {
+        if constexpr (Dim > 2) single_material_face_run<2>(in, row, cells_x, wall_z);
+      }
+    }
+}
+
+namespace {
+
+// Several materials: Σ_m ρ_m (the face pressure's weights) and, for the centring weights, the
+// mixture velocity Σ_m ρ_m u_m / Σ_m ρ_m (0 where Σρ = 0) per active axis, over the whole patch
+// (ghosts included), in one pass that reads each ρ_m once (T: two cells or the odd last one).
+template <class T>
+void mixture_sums_cells(PatchData& patch, const std::vector<MaterialState>& st, std::size_t n, int axes, std::size_t c) {
+  const T zero = splat<T>(0.0);
+  T rho[max_materials];
+  for (std::size_t m = 0; m < n; ++m) rho[m] = load_lanes<T>(st[m].bulk_density.data() + c);
+  T sum = rho[0];
+  for (std::size_t m = 1; m < n; ++m) sum += rho[m];
+  store_lanes(patch.sum_density.data() + c, sum);
+  for (int a = 0; a < axes; ++a) {
+    const std::size_t ax = std::size_t(a);
+    T mix = zero + rho[0] * load_lanes<T>(st[0].velocity[ax].data() + c);
+    for (std::size_t m = 1; m < n; ++m) mix += rho[m] * load_lanes<T>(st[m].velocity[ax].data() + c);
+    const T mean = mix / sum;
+    store_lanes(patch.mixture_velocity[ax].data() + c, sum > zero ? mean : zero);
+  }
+}
+
+}  // namespace
+
 void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
-  // Σρ over the whole patch (ghosts included) for the face pressure; one material reads its ρ.
+  // Several materials: Σρ for the face pressure (and with time_centred the mixture velocity for
+  // the centring weights, in the same pass); one material reads its ρ.
   if (count() > 1) {
     const auto& st = patch.state[std::size_t(current)];
-    double* sum = patch.sum_density.data();
-    const std::int64_t size = patch.layout.size;
-    const double* rho0 = st[0].bulk_density.data();
-    for (std::int64_t c = 0; c < size; ++c) sum[c] = rho0[c];
-    for (std::size_t m = 1; m < count(); ++m) {
-      const double* rho = st[m].bulk_density.data();
-      for (std::int64_t c = 0; c < size; ++c) sum[c] += rho[c];
-    }
+    const std::size_t size = std::size_t(patch.layout.size);
+    const int axes = options.time_centred ? dimension() : 0;
+    std::size_t c = 0;
+    for (; c + 2 <= size; c += 2) mixture_sums_cells<Pair>(patch, st, count(), axes, c);
+    if (c < size) mixture_sums_cells<double>(patch, st, count(), axes, c);
   }
   if (options.time_centred) compute_centring(patch, dt);
   dispatch([&](auto dim, auto material_count) { face_velocities_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
@@ -178,6 +310,9 @@ void IceSolver::Impl::compute_face_velocities(PatchData& patch, double dt) {
 
 template <int Dim, int N>
 void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
+  if constexpr (N == 1) {
+    if (!patch.any_blocked && sources.empty()) return single_material_face_velocities<Dim>(patch, dt);
+  }
   const PatchLayout& l = patch.layout;
   const std::size_t cur = std::size_t(current);
   const std::size_t n = N > 0 ? std::size_t(N) : count();
@@ -415,12 +550,77 @@ void IceSolver::Impl::face_velocities_kernel(PatchData& patch, double dt) {
     }
 }
 
+namespace {
+
+// The pressure increment of one material without sources in a patch without blocked cells, two
+// cells at a time: the generic kernel's operations, with θ_f = 1 on open faces (u_f = 0 on walls;
+// A θ_f u_f = A u_f bitwise in both cases, single_material_face_velocities) and no source volume
+// (its + 0.0 kept: it turns a −0 divergence into +0, as the generic kernel does).
+struct SingleMaterialIncrement {
+  const double *face_u[3], *area[3];  // area by local x index (offset by the x ghosts)
+  const double *pressure, *theta, *rho_mat, *sound, *volume;
+  double *divergence, *sum_theta_kappa, *new_pressure;
+  std::int64_t stride[3];
+  double dt;
+};
+
+template <int Dim, class T>
+inline void single_material_increment_cells(const SingleMaterialIncrement& in, std::int64_t c, int i) {
+  const T zero = splat<T>(0.0);
+  T d = zero;
+  for (int a = 0; a < Dim; ++a) {
+    const T a_lo = load_lanes<T>(in.area[a] + i), a_hi = load_lanes<T>(in.area[a] + (a == 0 ? i + 1 : i));
+    d += a_lo * load_lanes<T>(in.face_u[a] + c) - a_hi * load_lanes<T>(in.face_u[a] + c + in.stride[a]);
+  }
+  const T divergence = zero + in.dt * d;
+  const T sound = load_lanes<T>(in.sound + c);
+  const T tk = load_lanes<T>(in.theta + c) / (load_lanes<T>(in.rho_mat + c) * sound * sound);
+  const T sum_tk = zero + (sound > zero ? tk : zero);
+  store_lanes(in.divergence + c, divergence);
+  store_lanes(in.sum_theta_kappa + c, sum_tk);
+  store_lanes(in.new_pressure + c, load_lanes<T>(in.pressure + c) + (divergence + zero) / (load_lanes<T>(in.volume + c) * sum_tk));
+}
+
+}  // namespace
+
+template <int Dim>
+void IceSolver::Impl::single_material_pressure_increment(PatchData& patch, double dt) {
+  const PatchLayout& l = patch.layout;
+  const std::size_t cur = std::size_t(current);
+  const MaterialState& st = patch.state[cur][0];
+  SingleMaterialIncrement in{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    in.face_u[a] = patch.work[0].face_velocity[a].data();
+    in.area[a] = patch.face_area[a].data() + l.ghosts[0];
+    in.stride[a] = l.stride[a];
+  }
+  in.pressure = patch.pressure[cur].data();
+  in.theta = st.volume_fraction.data();
+  in.rho_mat = st.material_density.data();
+  in.sound = st.sound_speed.data();
+  in.volume = patch.cell_volume.data();
+  in.divergence = patch.divergence.data();
+  in.sum_theta_kappa = patch.sum_theta_kappa.data();
+  in.new_pressure = patch.new_pressure.data();
+  in.dt = dt;
+  for (int k = 0; k < l.cells[2]; ++k)
+    for (int j = 0; j < l.cells[1]; ++j) {
+      const std::int64_t row = l.local(0, j, k);
+      int i = 0;
+      for (; i + 2 <= l.cells[0]; i += 2) single_material_increment_cells<Dim, Pair>(in, row + i, i);
+      if (i < l.cells[0]) single_material_increment_cells<Dim, double>(in, row + i, i);
+    }
+}
+
 void IceSolver::Impl::compute_pressure_increment(PatchData& patch, double dt) {
   dispatch([&](auto dim, auto material_count) { pressure_increment_kernel<decltype(dim)::value, decltype(material_count)::value>(patch, dt); });
 }
 
 template <int Dim, int N>
 void IceSolver::Impl::pressure_increment_kernel(PatchData& patch, double dt) {
+  if constexpr (N == 1) {
+    if (!patch.any_blocked && sources.empty()) return single_material_pressure_increment<Dim>(patch, dt);
+  }
   const PatchLayout& l = patch.layout;
   const std::size_t cur = std::size_t(current);
   const std::size_t n = N > 0 ? std::size_t(N) : count();

@@ -108,7 +108,7 @@ struct PatchData {
   std::vector<double> lagrangian_row;
   // IceOptions::time_centred with several materials: the mixture velocity Σ ρ_m u_m / Σ ρ_m per
   // active axis over the whole patch, computed once per step for the centring weights
-  // (ice_centring.cpp; empty otherwise).
+  // (ice_centring.cpp; set with sum_density in compute_face_velocities; empty otherwise).
   std::array<Field, 3> mixture_velocity;
 };
 
@@ -185,8 +185,13 @@ struct IceSolver::Impl {
   void centring_kernel(PatchData& patch, double dt);
   template <int Dim, int N>
   void face_velocities_kernel(PatchData& patch, double dt);
+  // One material, no sources, no blocked cell in the patch: two faces at a time, θ_f = 1 (ice_step.cpp).
+  template <int Dim>
+  void single_material_face_velocities(PatchData& patch, double dt);
   template <int Dim, int N>
   void pressure_increment_kernel(PatchData& patch, double dt);
+  template <int Dim>
+  void single_material_pressure_increment(PatchData& patch, double dt);  // the same conditions, two cells at a time
   template <int Dim, int N>
   void lagrangian_kernel(PatchData& patch, double dt);
   template <int Dim, int N>
