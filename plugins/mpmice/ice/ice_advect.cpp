@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace bcf::mpmice {
 
@@ -111,52 +112,50 @@ void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt) {
 // The second-order face-normal advection of a patch without blocked cells (the common case), the
 // same arithmetic as face_normal_flux() but written with selects instead of branches, so that the
 // compiler vectorises each row: the donor (the cell below or above the face) and its neighbours
-// are picked from the four cells around the face, the fluxes of a chunk of the row are computed
-// into buffers, then added to the cells. Where face_normal_flux() reports nothing crossing, the
-// buffers hold -0 for the receiver's addition and +0 for the donor side's subtraction: x + (-0)
+// are picked from the four cells around the face, two faces at a time. Where face_normal_flux()
+// reports nothing crossing, the receiver gets -0 added and the donor side +0 subtracted: x + (-0)
 // and x - (+0) are exactly x for every x, signed zeros included, so the sums are bitwise those of
 // skipping the face.
 constexpr int row_chunk = 64;
 
-// face_normal_flux<Dim, true, false> for faces t and t + 1 of a chunk starting at cell index
-// base, into the chunk's receiver (in) and donor-side (out) buffers.
-template <int Dim>
-[[gnu::always_inline]] inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface, const double* area, std::int64_t base, int t,
-                        std::int64_t s, double dt, double dx, double (&in)[3 + Dim][row_chunk + 1],
-                        double (&out)[3 + Dim][row_chunk + 1]) {
-  constexpr int Q = 3 + Dim;
-  const Pair zero = {0.0, 0.0}, minus_zero = {-0.0, -0.0};
-  const std::int64_t f = base + t;
+// face_normal_flux<Dim, true, false> for the faces f and f + 1, quantity by quantity (ρ, then the
+// velocities, e, v: each quantity's four cells are loaded, used and dropped, so that the pair
+// stays in registers), each flux handed to sink(q, crossing, flux of quantity q).
+template <int Dim, class Sink>
+[[gnu::always_inline]] inline void pair_fluxes(const double* const (&src)[3 + Dim], const double* uface, const double* area, std::int64_t f,
+                                               std::int64_t s, double dt, double dx, Sink&& sink) {
+  const Pair zero = {0.0, 0.0};
   const Pair uf = load_pair(uface + f);
   const PairMask up = uf > zero;  // donor below the face
   // The donor d and its neighbours d - s, d + s, selected from the four cells around the face.
-  Pair lo[Q], d[Q], hi[Q];
-  for (int q = 0; q < Q; ++q) {
-    const Pair x0 = load_pair(src[q] + f - 2 * s), x1 = load_pair(src[q] + f - s), x2 = load_pair(src[q] + f),
-               x3 = load_pair(src[q] + f + s);
-    lo[q] = up ? x0 : x1, d[q] = up ? x1 : x2, hi[q] = up ? x2 : x3;
-  }
-  const PairMask crossing = (uf != zero) & (d[0] > zero);
-  const PairMask full = (lo[0] > zero) & (hi[0] > zero);
+  auto pick = [&](const double* x, Pair& lo, Pair& d, Pair& hi) {
+    const Pair x0 = load_pair(x + f - 2 * s), x1 = load_pair(x + f - s), x2 = load_pair(x + f), x3 = load_pair(x + f + s);
+    lo = up ? x0 : x1, d = up ? x1 : x2, hi = up ? x2 : x3;
+  };
+  Pair lo, d, hi;
+  pick(src[0], lo, d, hi);
+  const PairMask crossing = (uf != zero) & (d > zero);
+  const PairMask full = (lo > zero) & (hi > zero);
   const Pair plus_one = {1.0, 1.0}, minus_one = {-1.0, -1.0};
   const Pair offset = 0.5 * (1.0 - abs_pair(uf) * dt / dx) * (up ? plus_one : minus_one);
-  Pair slab[Q];
-  slab[0] = d[0] + offset * limited_difference_pair(d[0] - lo[0], hi[0] - d[0]);
-  for (int q = 1; q < Q; ++q) {
-    const Pair reconstructed = d[q] + offset * limited_difference_pair(d[q] - lo[q], hi[q] - d[q]);
-    slab[q] = full ? reconstructed : d[q];
-  }
+  const Pair slab_rho = d + offset * limited_difference_pair(d - lo, hi - d);
+  const Pair flux = slab_rho * load_pair(area) * uf * dt;
+  sink(0, crossing, flux);
+  auto slab = [&](int q) {
+    pick(src[q], lo, d, hi);
+    const Pair reconstructed = d + offset * limited_difference_pair(d - lo, hi - d);
+    return full ? reconstructed : d;
+  };
   Pair k_slab = zero;
-  for (int b = 0; b < Dim; ++b) k_slab += slab[3 + b] * slab[3 + b];
-  slab[1] += 0.5 * k_slab;
-  const Pair flux = slab[0] * load_pair(area + t) * uf * dt;
-  store_pair(&in[0][t], crossing ? flux : minus_zero);
-  store_pair(&out[0][t], crossing ? flux : zero);
-  for (int q = 1; q < Q; ++q) {
-    const Pair fq = flux * slab[q];
-    store_pair(&in[q][t], crossing ? fq : minus_zero);
-    store_pair(&out[q][t], crossing ? fq : zero);
+  for (int b = 0; b < Dim; ++b) {
+    const Pair u = slab(3 + b);
+    k_slab += u * u;
+    sink(3 + b, crossing, flux * u);
   }
+  Pair e_slab = slab(1);
+  e_slab += 0.5 * k_slab;
+  sink(1, crossing, flux * e_slab);
+  sink(2, crossing, flux * slab(2));
 }
 
 // One row of faces normal to axis a (the low faces of the cells of row (j, k), j = ny or k = nz:
@@ -174,51 +173,80 @@ struct FaceRows {
   double dx[Dim];
   double dt;
 
-  void operator()(int a, int j, int k) const {
-    const std::size_t ax = std::size_t(a);
-    const std::int64_t sa = l.stride[ax];
+  // The fluxes of the odd face at the end of a row (the scalar form: the same operations).
+  void odd_face(int a, std::int64_t f, int i, double (&v)[Q], bool& crossing) const {
+    FaceFlux<Dim> F;
+    crossing = face_normal_flux<Dim, true, false>(values, nullptr, f, l.stride[std::size_t(a)], uface[a][f], area[a][i], dt, dx[a], F);
+    v[0] = F.mass, v[1] = F.energy, v[2] = F.volume;
+    for (int b = 0; b < Dim; ++b) v[3 + b] = F.momentum[b];
+  }
+
+  // Along x the cell left of face i is the one right of face i - 1: a chunk's fluxes go into
+  // buffers, then cell i gets its low face's flux and loses its high face's (face order).
+  void x_row(int j, int k) const {
     const int nx = l.cells[0];
     const std::int64_t row = l.local(0, j, k);
-    const int along = a == 0 ? 1 : a == 1 ? j : k;
-    const bool receiver_inside = a == 0 || along < l.cells[ax], left_inside = a == 0 || along > 0;
     for (int i0 = 0; i0 < nx; i0 += row_chunk) {
       const int cells = std::min(row_chunk, nx - i0);
-      const int faces = cells + (a == 0);  // along x the chunk's cells need their high faces too
+      const int faces = cells + 1;
       const std::int64_t base = row + i0;
       double in[Q][row_chunk + 1], out[Q][row_chunk + 1];
-      int paired = 0;
-      for (; paired + 1 < faces; paired += 2) pair_fluxes<Dim>(src, uface[a], area[a] + i0, base, paired, sa, dt, dx[a], in, out);
-      for (int t = paired; t < faces; ++t) {
-        // The odd face: the scalar form (the same operations).
-        FaceFlux<Dim> F;
-        const bool crossing =
-            face_normal_flux<Dim, true, false>(values, nullptr, base + t, sa, uface[a][base + t], area[a][i0 + t], dt, dx[a], F);
-        double v[Q] = {F.mass, F.energy, F.volume};
-        for (int b = 0; b < Dim; ++b) v[3 + b] = F.momentum[b];
+      int t = 0;
+      for (; t + 1 < faces; t += 2)
+        pair_fluxes<Dim>(src, uface[0], area[0] + i0 + t, base + t, 1, dt, dx[0], [&](int q, PairMask crossing, Pair flux) {
+          store_pair(&in[q][t], crossing ? flux : Pair{-0.0, -0.0});
+          store_pair(&out[q][t], crossing ? flux : Pair{0.0, 0.0});
+        });
+      for (; t < faces; ++t) {
+        double v[Q];
+        bool crossing;
+        odd_face(0, base + t, i0 + t, v, crossing);
         for (int c = 0; c < Q; ++c) {
           in[c][t] = crossing ? v[c] : -0.0;
           out[c][t] = crossing ? v[c] : 0.0;
         }
       }
-      if (a == 0) {
-        // Cell i gets its low face's flux, then loses its high face's (face order).
-        for (int q = 0; q < Q; ++q) {
-          double* x = dst[q] + base;
-          for (int t = 0; t < cells; ++t) x[t] = (x[t] + in[q][t]) - out[q][t + 1];
-        }
-        continue;
+      for (int q = 0; q < Q; ++q) {
+        double* x = dst[q] + base;
+        for (int c = 0; c < cells; ++c) x[c] = (x[c] + in[q][c]) - out[q][c + 1];
       }
-      if (receiver_inside)
-        for (int q = 0; q < Q; ++q) {
-          double* x = dst[q] + base;
-          for (int t = 0; t < cells; ++t) x[t] += in[q][t];
-        }
-      if (left_inside)
-        for (int q = 0; q < Q; ++q) {
-          double* x = dst[q] + base - sa;
-          for (int t = 0; t < cells; ++t) x[t] -= out[q][t];
-        }
     }
+  }
+
+  // Along y or z each face's fluxes go straight into the cell above (Receiver) and out of the cell
+  // below (Donor side), where those are the patch's: one operation per cell and face either way.
+  template <bool Receiver, bool DonorSide>
+  void normal_row(int a, int j, int k) const {
+    const std::int64_t sa = l.stride[std::size_t(a)];
+    const int nx = l.cells[0];
+    const std::int64_t row = l.local(0, j, k);
+    int i = 0;
+    for (; i + 1 < nx; i += 2)
+      pair_fluxes<Dim>(src, uface[a], area[a] + i, row + i, sa, dt, dx[a], [&](int q, PairMask crossing, Pair flux) {
+        double* x = dst[q] + row + i;
+        if constexpr (Receiver) store_pair(x, load_pair(x) + (crossing ? flux : Pair{-0.0, -0.0}));
+        if constexpr (DonorSide) store_pair(x - sa, load_pair(x - sa) - (crossing ? flux : Pair{0.0, 0.0}));
+      });
+    for (; i < nx; ++i) {
+      double v[Q];
+      bool crossing;
+      odd_face(a, row + i, i, v, crossing);
+      for (int q = 0; q < Q; ++q) {
+        double* x = dst[q] + row + i;
+        if constexpr (Receiver) x[0] += crossing ? v[q] : -0.0;
+        if constexpr (DonorSide) x[-sa] -= crossing ? v[q] : 0.0;
+      }
+    }
+  }
+
+  void operator()(int a, int j, int k) const {
+    if (a == 0) return x_row(j, k);
+    const std::size_t ax = std::size_t(a);
+    const int along = a == 1 ? j : k;
+    const bool receiver_inside = along < l.cells[ax], donor_inside = along > 0;
+    if (receiver_inside && donor_inside) return normal_row<true, true>(a, j, k);
+    if (receiver_inside) return normal_row<true, false>(a, j, k);
+    if (donor_inside) return normal_row<false, true>(a, j, k);
   }
 };
 
@@ -271,15 +299,6 @@ void advect_face_normal(const IceSolver::Impl& s, PatchData& patch, double dt, b
 
 }  // namespace
 
-void IceSolver::Impl::advect(PatchData& patch, double dt) {
-  const int dim = dimension();
-  if (options.corner_transport && dim == 2) return advect_corner_transport(*this, patch, dt);
-  const bool second_order = options.advection_order == 2;
-  if (dim == 1) return advect_face_normal<1>(*this, patch, dt, second_order, patch.any_blocked);
-  if (dim == 2) return advect_face_normal<2>(*this, patch, dt, second_order, patch.any_blocked);
-  return advect_face_normal<3>(*this, patch, dt, second_order, patch.any_blocked);
-}
-
 // Adds the cell's energy correction C = Σ_m (E^flux − E^L) (compute_lagrangian) back after the
 // advection. C >= 0: by mass fraction (the same specific amount for every material). C < 0: in
 // proportion to each material's internal energy m_m e_m (e_m >= 0), so that every e_m is scaled
@@ -330,6 +349,14 @@ void IceSolver::Impl::apply_energy_floor(PatchData& patch, std::size_t c, double
   if (!(fraction > 0.0)) return;
   const int dim = dimension();
   const std::size_t n = count();
+  // Most cells have no material in the floor's mass range: then nothing below can change, and
+  // the internal energies need not be computed.
+  bool candidate = false;
+  for (std::size_t m = 0; m < n; ++m) {
+    const double mass = patch.work[m].mass[c];
+    candidate = candidate || (mass >= trace_mass_fraction * total_mass && mass < fraction * total_mass);
+  }
+  if (!candidate) return;
   double internal[max_materials];
   std::size_t donor = 0;
   for (std::size_t m = 0; m < n; ++m) {
@@ -371,19 +398,18 @@ constexpr double flush_mass = 1e-250;
 // whole (weight / Σ weight and m / Σ m are both exactly 1 for one material of finite mass), there
 // are no traces and no floor, and a non-finite e is reported only after every cell's mass in the
 // row passed, so the results and the error reported are those of the two passes of the general path.
-template <int Dim>
+// No guess of ρ° for the equilibration: with one material it sets ρ° = ρ without reading one.
+template <int Dim, bool Blocked>
 bool to_primitive_single_row(IceSolver::Impl& s, PatchData& patch, int j, int k) {
   const PatchLayout& l = patch.layout;
   const std::size_t cur = std::size_t(s.current), next = 1 - cur;
   MaterialWork& w = patch.work[0];
   MaterialState& ns = patch.state[next][0];
-  const MaterialState& os = patch.state[cur][0];
   const std::int64_t row = l.local(0, j, k);
   const std::uint8_t* blocked = patch.blocked.data() + row;
   const double* correction = patch.energy_correction.data() + row;
   const double* cell_volume = patch.cell_volume.data() + row;
   const double* mass = w.mass.data() + row;
-  const double* vol = w.volume.data() + row;
   double* energy = w.total_energy.data() + row;
   const double* mom[Dim];
   double* vel[Dim];
@@ -393,8 +419,6 @@ bool to_primitive_single_row(IceSolver::Impl& s, PatchData& patch, int j, int k)
   }
   double* rho = ns.bulk_density.data() + row;
   double* esp = ns.specific_energy.data() + row;
-  double* rho_material = ns.material_density.data() + row;
-  const double* rho_material_old = os.material_density.data() + row;
   auto fail = [&](int i, int m, const char* reason, double value) {
     if (!patch.error.set) patch.error = ErrorRecord{true, {l.first[0] + i, l.first[1] + j, l.first[2] + k}, m, reason, value, {}};
     return false;
@@ -402,8 +426,7 @@ bool to_primitive_single_row(IceSolver::Impl& s, PatchData& patch, int j, int k)
   bool bad_energy = false;
   int bad_cell = 0;
   double bad_value = 0.0;
-  for (int i = 0; i < l.cells[0]; ++i) {
-    if (blocked[i]) continue;
+  auto cell = [&](int i) {
     const double m = mass[i];
     if (!(m >= 0.0)) return fail(i, 0, "negative or NaN mass after advection (CFL too large?)", m);
     const double total = 0.0 + m;
@@ -424,8 +447,39 @@ bool to_primitive_single_row(IceSolver::Impl& s, PatchData& patch, int j, int k)
     if (!std::isfinite(e) && !bad_energy) bad_energy = true, bad_cell = i, bad_value = e;
     rho[i] = m / cell_volume[i];
     esp[i] = e;
-    // Guess for the equilibration: ρ° = m / (m v), else the previous value.
-    rho_material[i] = vol[i] > 0.0 ? m / vol[i] : rho_material_old[i];
+    return true;
+  };
+  const int nx = l.cells[0];
+  int i = 0;
+  if constexpr (!Blocked) {
+    // Two cells at a time where both masses are positive and finite (cell() otherwise: its checks
+    // in cell order, the rare infinite mass): the same operations lane by lane (simd_pair.hpp).
+    const Pair zero = {0.0, 0.0}, one = {1.0, 1.0}, largest = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    for (; i + 1 < nx; i += 2) {
+      const Pair m = load_pair(mass + i);
+      if (any_lane(~((m > zero) & (abs_pair(m) <= largest)))) {
+        if (!cell(i) || !cell(i + 1)) return false;
+        continue;
+      }
+      const Pair total_energy = load_pair(energy + i) + load_pair(correction + i);
+      store_pair(energy + i, total_energy);
+      const Pair inv = one / m;
+      Pair u2 = zero;
+      for (int a = 0; a < Dim; ++a) {
+        const Pair u = load_pair(mom[a] + i) * inv;
+        store_pair(vel[a] + i, u);
+        u2 += u * u;
+      }
+      const Pair e = total_energy * inv - 0.5 * u2;
+      const PairMask infinite = ~(abs_pair(e) <= largest);
+      if (any_lane(infinite) && !bad_energy) bad_energy = true, bad_cell = infinite[0] ? i : i + 1, bad_value = infinite[0] ? e[0] : e[1];
+      store_pair(rho + i, m / load_pair(cell_volume + i));
+      store_pair(esp + i, e);
+    }
+  }
+  for (; i < nx; ++i) {
+    if (Blocked && blocked[i]) continue;
+    if (!cell(i)) return false;
   }
   if (bad_energy) return fail(bad_cell, 0, "NaN or infinite specific internal energy after advection", bad_value);
   return true;
@@ -438,9 +492,11 @@ bool IceSolver::Impl::to_primitive_row(PatchData& patch, int j, int k) {
   const std::size_t n = count();
   const int dim = dimension();
   if (n == 1) {
-    if (dim == 1) return to_primitive_single_row<1>(*this, patch, j, k);
-    if (dim == 2) return to_primitive_single_row<2>(*this, patch, j, k);
-    return to_primitive_single_row<3>(*this, patch, j, k);
+    // Without blocked cells in the patch, their flags are not read.
+    const bool b = patch.any_blocked;
+    if (dim == 1) return b ? to_primitive_single_row<1, true>(*this, patch, j, k) : to_primitive_single_row<1, false>(*this, patch, j, k);
+    if (dim == 2) return b ? to_primitive_single_row<2, true>(*this, patch, j, k) : to_primitive_single_row<2, false>(*this, patch, j, k);
+    return b ? to_primitive_single_row<3, true>(*this, patch, j, k) : to_primitive_single_row<3, false>(*this, patch, j, k);
   }
   const std::size_t cur = std::size_t(current), next = 1 - cur;
   auto fail = [&](int i, int m, const char* reason, double value) {
@@ -547,13 +603,23 @@ bool IceSolver::Impl::to_primitive_row(PatchData& patch, int j, int k) {
 bool IceSolver::Impl::finish_row(PatchData& patch, int j, int k, double& signal_rate) {
   const int next = 1 - current;
   if (!to_primitive_row(patch, j, k)) return false;
-  if (!equilibrate_row(patch, next, patch.pressure[std::size_t(current)], j, k)) return false;
-  signal_rate = std::max(signal_rate, row_signal_rate(patch, next, j, k));
+  double row_rate = 0.0;
+  if (!equilibrate_row(patch, next, patch.pressure[std::size_t(current)], j, k, &row_rate)) return false;
+  signal_rate = std::max(signal_rate, row_rate);
   return true;
 }
 
 void IceSolver::Impl::advect_and_finish(PatchData& patch, double dt) {
-  advect(patch, dt);
+  const int dim = dimension();
+  const bool second_order = options.advection_order == 2;
+  if (options.corner_transport && dim == 2)
+    advect_corner_transport(*this, patch, dt);
+  else if (dim == 1)
+    advect_face_normal<1>(*this, patch, dt, second_order, patch.any_blocked);
+  else if (dim == 2)
+    advect_face_normal<2>(*this, patch, dt, second_order, patch.any_blocked);
+  else
+    advect_face_normal<3>(*this, patch, dt, second_order, patch.any_blocked);
   const PatchLayout& l = patch.layout;
   double rate = 0.0;
   for (int k = 0; k < l.cells[2]; ++k)

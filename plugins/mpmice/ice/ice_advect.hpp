@@ -20,7 +20,7 @@ struct CellValues {
   double u[Dim];
 };
 
-// The Lagrangian ρ and specific values of one material (advect()'s input, ghosts filled).
+// The Lagrangian ρ and specific values of one material (the advection's input, ghosts filled).
 template <int Dim>
 struct LagrangianValues {
   const double* rho;

@@ -4,6 +4,7 @@
 #include "ice/equilibration.hpp"
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
+#include "ice/simd_pair.hpp"
 
 #include <omp.h>
 #include <unistd.h>
@@ -421,6 +422,23 @@ struct GhostField {
 };
 constexpr std::uint8_t velocity_bit(int axis) { return std::uint8_t(1u << axis); }
 
+// copy_ghost_run() two values at a time: most runs are short (the two ghost layers of a row
+// across an x face), where the compiler's vectorised loop spent more on its set-up than on the
+// copy. A copy or a negation either way, so the values are the same.
+inline void copy_ghost_run_pairs(const GhostRun& run, const double* source, double* destination, bool negate) {
+  const double* from = source + run.source;
+  double* to = destination + run.destination;
+  const std::int32_t n = run.length;
+  std::int32_t i = 0;
+  if (negate) {
+    for (; i + 1 < n; i += 2) store_pair(to + i, -load_pair(from + i));
+    if (i < n) to[i] = -from[i];
+  } else {
+    for (; i + 1 < n; i += 2) store_pair(to + i, load_pair(from + i));
+    if (i < n) to[i] = from[i];
+  }
+}
+
 // Fills the ghosts of several fields of one patch in one pass over its ghost runs (one pass per
 // field cost a list traversal and the source lookups per field). `fields(q, out)` writes patch
 // q's fields into out, in the same order for every patch, and returns how many.
@@ -435,7 +453,7 @@ void fill_patch_ghost_fields(std::vector<PatchData>& patches, PatchData& patch, 
       source_patch = r.source_patch;
       fields(patches[std::size_t(source_patch)], source);
     }
-    for (std::size_t f = 0; f < count; ++f) copy_ghost_run(r, source[f].data, destination[f].data, (r.flip & destination[f].flip) != 0);
+    for (std::size_t f = 0; f < count; ++f) copy_ghost_run_pairs(r, source[f].data, destination[f].data, (r.flip & destination[f].flip) != 0);
   }
 }
 
@@ -491,7 +509,62 @@ void IceSolver::Impl::equilibrate_patch(PatchData& patch, int copy, const Field&
       if (!equilibrate_row(patch, copy, pressure_guess, j, k)) return;
 }
 
-bool IceSolver::Impl::equilibrate_row(PatchData& patch, int copy, const Field& pressure_guess, int j, int k) {
+namespace {
+
+// The single-material pass of equilibrate_row() after the row's batch EOS call, two cells at a
+// time (bitwise the scalar operations, simd_pair.hpp): c from c² = ∂p/∂ρ + (∂p/∂e) p/ρ², ρ° = ρ,
+// θ = 1, the row's signal rate as row_signal_rate() computes it (a maximum: lane order does not
+// change it), and whether any cell fails a check (e < 0 where p depends on e, p not admissible,
+// c² <= 0), so that only a failing row is scanned again for its first failing cell.
+struct SingleMaterialRow {
+  int nx;
+  const double *rho, *e, *p, *dpr, *dpe;
+  const double* u[3];
+  const double* spacing;
+  double *c, *rho_mat, *theta;
+
+  template <int Dim>
+  bool pass(double& rate) const {
+    const Pair zero = {0.0, 0.0}, one = {1.0, 1.0};
+    PairMask bad = {0, 0};
+    bool bad_p = false;
+    Pair lanes = zero;
+    int i = 0;
+    for (; i + 1 < nx; i += 2) {
+      const Pair r = load_pair(rho + i), pi = load_pair(p + i), dpe_i = load_pair(dpe + i);
+      const Pair c2 = load_pair(dpr + i) + dpe_i * pi / (r * r);
+      const Pair ci = sqrt_pair(c2 < zero ? zero : c2);  // std::max(c2, 0.0)
+      store_pair(c + i, ci);
+      store_pair(rho_mat + i, r);
+      store_pair(theta + i, one);
+      bad |= ((load_pair(e + i) < zero) & (dpe_i != zero)) | ~(c2 > zero);
+      bad_p = bad_p || !pressure_admissible(p[i]) || !pressure_admissible(p[i + 1]);
+      const PairMask present = r > zero;
+      for (int a = 0; a < Dim; ++a) {
+        const Pair x = (ci + abs_pair(load_pair(u[a] + i))) / spacing[a];
+        const Pair counted = present ? x : zero;
+        lanes = lanes < counted ? counted : lanes;  // std::max(lanes, counted)
+      }
+    }
+    rate = std::max(std::max(rate, lanes[0]), lanes[1]);
+    bool failing = bad_p || any_lane(bad);
+    for (; i < nx; ++i) {
+      const double c2 = dpr[i] + dpe[i] * p[i] / (rho[i] * rho[i]);
+      const double ci = std::sqrt(std::max(c2, 0.0));
+      c[i] = ci;
+      rho_mat[i] = rho[i];
+      theta[i] = 1.0;
+      failing = failing || (e[i] < 0.0 && dpe[i] != 0.0) || !pressure_admissible(p[i]) || !(c2 > 0.0);
+      if (rho[i] > 0.0)
+        for (int a = 0; a < Dim; ++a) rate = std::max(rate, (ci + std::abs(u[a][i])) / spacing[a]);
+    }
+    return failing;
+  }
+};
+
+}  // namespace
+
+bool IceSolver::Impl::equilibrate_row(PatchData& patch, int copy, const Field& pressure_guess, int j, int k, double* signal_rate) {
   const PatchLayout& l = patch.layout;
   auto& st = patch.state[std::size_t(copy)];
   Field& pressure = patch.pressure[std::size_t(copy)];
@@ -505,9 +578,9 @@ bool IceSolver::Impl::equilibrate_row(PatchData& patch, int copy, const Field& p
   EquilibrationMaterial eq[max_materials];
   const std::size_t row = std::size_t(l.local(0, j, k));
   const int nx = l.cells[0];
-  bool any_blocked = false;
-  for (int i = 0; i < nx; ++i) any_blocked = any_blocked || patch.blocked[row + std::size_t(i)];
-  if (n == 1 && !any_blocked) {
+  const std::uint8_t* blocked = patch.blocked.data() + row;
+  const bool row_blocked = patch.any_blocked && std::any_of(blocked, blocked + nx, [](std::uint8_t b) { return b != 0; });
+  if (n == 1 && !row_blocked) {
     // Single material: θ = 1, ρ° = ρ, P = p(ρ, e), one batch EOS call per row.
     MaterialState& m = st[0];
     const double* rho = m.bulk_density.data() + row;
@@ -532,21 +605,20 @@ bool IceSolver::Impl::equilibrate_row(PatchData& patch, int copy, const Field& p
         }
       }
     }
-    double* c = m.sound_speed.data() + row;
-    double* rho_mat = m.material_density.data() + row;
-    double* theta = m.volume_fraction.data() + row;
-    for (int i = 0; i < nx; ++i) {
-      const double c2 = dpr[i] + dpe[i] * p[i] / (rho[i] * rho[i]);
-      c[i] = std::sqrt(std::max(c2, 0.0));
-      rho_mat[i] = rho[i];
-      theta[i] = 1.0;
-    }
-    for (int i = 0; i < nx; ++i) {
-      const double c2 = dpr[i] + dpe[i] * p[i] / (rho[i] * rho[i]);
-      if (e[i] < 0.0 && dpe[i] != 0.0) return fail(i, 0, "negative specific internal energy", e[i]);
-      if (!pressure_admissible(p[i])) return fail(i, 0, "NaN pressure", p[i]);
-      if (!(c2 > 0.0)) return fail(i, 0, "non-positive sound speed squared", c2);
-    }
+    SingleMaterialRow r{nx, rho, e, p, dpr, dpe, {}, grid.spacing.data(), m.sound_speed.data() + row, m.material_density.data() + row,
+                        m.volume_fraction.data() + row};
+    for (int a = 0; a < 3; ++a) r.u[a] = m.velocity[std::size_t(a)].data() + row;
+    const int dim = dimension();
+    double rate = 0.0;
+    const bool bad = dim == 1 ? r.pass<1>(rate) : dim == 2 ? r.pass<2>(rate) : r.pass<3>(rate);
+    if (bad)
+      for (int i = 0; i < nx; ++i) {
+        const double c2 = dpr[i] + dpe[i] * p[i] / (rho[i] * rho[i]);
+        if (e[i] < 0.0 && dpe[i] != 0.0) return fail(i, 0, "negative specific internal energy", e[i]);
+        if (!pressure_admissible(p[i])) return fail(i, 0, "NaN pressure", p[i]);
+        if (!(c2 > 0.0)) return fail(i, 0, "non-positive sound speed squared", c2);
+      }
+    if (signal_rate) *signal_rate = rate;
     return true;
   }
   for (int i = 0; i < nx; ++i) {
@@ -640,6 +712,7 @@ bool IceSolver::Impl::equilibrate_row(PatchData& patch, int copy, const Field& p
       st[m].sound_speed[cell] = here ? eq[m].sound_speed : 0.0;
     }
   }
+  if (signal_rate) *signal_rate = row_signal_rate(patch, copy, j, k);
   return true;
 }
 

@@ -158,8 +158,9 @@ struct IceSolver::Impl {
   void advance_outflow_ghosts(PatchData& patch, OutflowGhosts which, int next, double dt);
   // Equilibrate the interior of one patch's state copy; records the first failure.
   void equilibrate_patch(PatchData& patch, int copy, const Field& pressure_guess);
-  // One row (j, k) of it; false (and patch.error set) at the row's first failing cell.
-  bool equilibrate_row(PatchData& patch, int copy, const Field& pressure_guess, int j, int k);
+  // One row (j, k) of it; false (and patch.error set) at the row's first failing cell. With
+  // signal_rate, also the row's row_signal_rate() (in the same pass for a single material).
+  bool equilibrate_row(PatchData& patch, int copy, const Field& pressure_guess, int j, int k, double* signal_rate = nullptr);
   void throw_first_error() const;
   // max over the patch's interior cells, present materials and axes of (c + |u_a|)/Δx_a.
   double patch_signal_rate(const PatchData& patch, int copy) const;
@@ -197,7 +198,6 @@ struct IceSolver::Impl {
   template <int Dim, int N>
   void exchange_cell(const double* mass, double (&mom)[Dim][max_materials], double* energy, const double* theta,
                      double total_mass, double volume, double dt, const double* exchange, const double* heat) const;
-  void advect(PatchData& patch, double dt);
   // Step 8 of a row (primitives, equilibration, signal rate; ice_advect.cpp); false and
   // patch.error set at the row's first failing cell.
   bool to_primitive_row(PatchData& patch, int j, int k);

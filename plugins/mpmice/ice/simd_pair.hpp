@@ -3,6 +3,8 @@
 // adjacent faces or cells at once: each lane does exactly the scalar IEEE operations, comparisons
 // give lane masks and `mask ? x : y` selects, so a paired loop is bitwise its scalar form. Shared
 // by the advection (ice_advect.cpp) and the Lagrangian phase (ice_lagrangian.cpp).
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -18,6 +20,18 @@ inline Pair load_pair(const double* p) {
 }
 
 inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
+// std::sqrt lane by lane (IEEE square root, correctly rounded either way).
+inline Pair sqrt_pair(Pair x) {
+#if defined(__SSE2__)
+  return __builtin_ia32_sqrtpd(x);
+#else
+  return Pair{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+
+// Either lane set.
+inline bool any_lane(PairMask m) { return (m[0] | m[1]) != 0; }
 
 inline Pair abs_pair(Pair x) {  // std::abs: the sign bit cleared
   PairMask bits;
@@ -35,7 +49,10 @@ inline Pair limited_difference_pair(Pair a, Pair b) {
   const Pair smaller = abs_b < abs_a ? abs_b : abs_a;
   const Pair twice = 2.0 * smaller;
   const Pair m = twice < c ? twice : c;
-  const Pair signed_m = a > zero ? m : -m;
+  // a > 0 ? m : -m as a sign flip where a is not positive (negation flips the sign bit, whatever m
+  // is): one mask operation instead of a select between m and -m.
+  const PairMask flip = ~(a > zero) & PairMask{INT64_MIN, INT64_MIN};
+  const Pair signed_m = std::bit_cast<Pair>(std::bit_cast<PairMask>(m) ^ flip);
   return a * b <= zero ? zero : signed_m;
 }
 
