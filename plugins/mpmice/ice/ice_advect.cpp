@@ -349,14 +349,6 @@ void IceSolver::Impl::apply_energy_floor(PatchData& patch, std::size_t c, double
   if (!(fraction > 0.0)) return;
   const int dim = dimension();
   const std::size_t n = count();
-  // Most cells have no material in the floor's mass range: then nothing below can change, and
-  // the internal energies need not be computed.
-  bool candidate = false;
-  for (std::size_t m = 0; m < n; ++m) {
-    const double mass = patch.work[m].mass[c];
-    candidate = candidate || (mass >= trace_mass_fraction * total_mass && mass < fraction * total_mass);
-  }
-  if (!candidate) return;
   double internal[max_materials];
   std::size_t donor = 0;
   for (std::size_t m = 0; m < n; ++m) {
