@@ -26,7 +26,6 @@ inline T splat(double x) {
   else return x;
 }
 
-inline bool any_lane(bool b) { return b; }
-inline bool any_lane(PairMask m) { return (m[0] | m[1]) != 0; }
+inline bool any_lane(bool b) { return b; }  // simd_pair.hpp has the PairMask form
 
 }  // namespace bcf::mpmice
