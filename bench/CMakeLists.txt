@@ -20,9 +20,10 @@ if(TARGET bcf-plugin-testkit)
 endif()
 
 # The multi-material ICE solver's material-cell updates per second (2D and 3D explosions, 1 and 3
-# materials, 1 and 2 threads); built once the solver's library exists.
+# materials, 1 and 2 threads), and on Uintah's own ICE decks (ice_uintah_decks.cpp, beside
+# Uintah's sus: scripts/peers/uintah.sh); built once the solver's library exists.
 if(TARGET bcf_mpmice_ice AND TARGET bcf_mpmice_eos)
-  add_executable(ice_bench ice_bench.cpp)
+  add_executable(ice_bench ice_bench.cpp ice_uintah_decks.cpp)
   target_link_libraries(ice_bench PRIVATE bcf_mpmice_core benchmark::benchmark)
   set_target_properties(ice_bench PROPERTIES CXX_STANDARD 20)
   bcf_enable_warnings(ice_bench)

@@ -19,6 +19,8 @@
 // Each benchmark builds and initialises its solver outside the timing, then advances
 // kWarmupSteps steps untimed (first touch of the step's arrays), then times a fixed number of
 // steps, each dt = stable_time_step() (its cost is part of a step, as calc_dt is in CloverLeaf's).
+//
+// The same binary also runs Uintah's own ICE decks, ice_uintah_deck/* (ice_uintah_decks.cpp).
 #include "eos/ideal_gas.hpp"
 #include "ice/ice_solver.hpp"
 
