@@ -51,7 +51,8 @@ if [[ ! -x "$sus" ]]; then
   (cd "$work" && make -j2 sus >make.log 2>&1) || { tail -30 "$work/make.log" >&2; exit 1; }
 fi
 
-# Inputs: the shipped decks with output and checkpoints off and a fixed number of steps.
+# Inputs: the shipped decks with output and checkpoints off and a fixed number of steps; for the
+# side-by-side mode also SKIP-step copies (the CPU time of start-up) and *_profile copies.
 runs=$work/runs
 mkdir -p "$runs"
 python3 - "$src/StandAlone/inputs/ICE" "$runs" "$steps" "$skip" <<'EOF'
@@ -64,7 +65,8 @@ def common(t, steps):
     t = re.sub(r"<outputInitTimestep/>", "", t)
     return t
 def line_extract(t, start, end, step):
-    # press_CC along the cells of ice_bench's profile line (bench/ice_uintah_decks.cpp), every step.
+    # press_CC along the cells of ice_bench's profile line (bench/ice_uintah_decks.cpp), every step
+    # (the line ends on the x+ face: lineExtract's cell range excludes the end point's cell).
     block = (
         '<DataAnalysis><Module name="lineExtract"><material>0</material>'
         "<samplingFrequency> 1e10 </samplingFrequency><timeStart> 0 </timeStart>"
@@ -81,7 +83,7 @@ def write(name, t, n=steps, post=lambda t: t):
 t = open(inp + "/BwSmall.ups").read()
 write("bw3d", t)
 write("bw3d_skip", t, skip)
-bw = lambda t: line_extract(t, "[0.51,0.51,0.51]", "[0.99,0.51,0.51]", "0.02")
+bw = lambda t: line_extract(t, "[0.51,0.51,0.51]", "[1.0,0.51,0.51]", "0.02")
 write("bw3d_profile", t, post=bw)
 write("bw3d_cv_profile", t.replace('<SpecificHeatModel type="airNasa"/>', ""), post=bw)
 t = open(inp + "/explosion.ups").read()
@@ -93,7 +95,7 @@ t = re.sub(r'<save label="(mag_grad_[A-Za-z_]+|refineFlag)"/>', "", t)
 write("exp2d", t)
 write("exp2d_skip", t, skip)
 write("exp2d_profile", t, post=lambda t: line_extract(t, "[0.00390625,0.00390625,0]",
-                                                    "[0.99609375,0.00390625,0]", "0.0078125"))
+                                                    "[1.0,0.00390625,0]", "0.0078125"))
 EOF
 
 rate() {  # name cells
@@ -148,9 +150,9 @@ for ((r = 1; r <= rounds; ++r)); do
     "$ICE_BENCH" --benchmark_filter="^ice_uintah_deck/$1/" --benchmark_format=json \
       >"$runs/$1.bcf.json" 2>"$runs/$1.bcf.err" || { cat "$runs/$1.bcf.err" >&2; exit 1; }
     python3 - "$runs/$1.bcf.json" "$r" "$1" "$when" "$l" <<'EOF' | tee -a "$results"
-import json, sys
+import json, re, sys
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
-    code = "bcf_tc" + b["name"].rsplit(":", 1)[1]
+    code = "bcf_tc" + re.search(r"time_centred:(\d)", b["name"]).group(1)
     print("round", sys.argv[2], sys.argv[3], code, "%.0f" % b["cells_per_s"], "%.0f" % b["cells_per_cpu_s"],
           sys.argv[4], sys.argv[5])
 EOF

@@ -14,6 +14,7 @@ peak.
 """
 import glob
 import json
+import re
 import statistics
 import sys
 
@@ -65,7 +66,7 @@ def flow(runs, bw3d_json, exp2d_json):
     ours = {}
     for deck, path in (("bw3d", bw3d_json), ("exp2d", exp2d_json)):
         for b in json.load(open(path))["benchmarks"]:
-            ours[(deck, b["name"].rsplit(":", 1)[1])] = b
+            ours[(deck, re.search(r"time_centred:(\d)", b["name"]).group(1))] = b
     print("deck   code                    step  time [s]     peak p [Pa]   r_peak [m]  r_front [m]")
     for deck, run, label in (("bw3d", "bw3d_profile", "uintah (airNasa c_v)"),
                              ("bw3d", "bw3d_cv_profile", "uintah (constant c_v)"),
