@@ -6,6 +6,7 @@
 // PatchData::energy_correction) is what the advection (ice_advect.cpp) carries.
 #include "ice/ice_solver.hpp"
 #include "ice/ice_storage.hpp"
+#include "ice/simd_pair.hpp"
 #include "ice/small_solve.hpp"
 
 #include <algorithm>
@@ -48,9 +49,11 @@ void IceSolver::Impl::compute_lagrangian(PatchData& patch, double dt) {
 // (cachegrind, 2D 128², 3 materials: the passes have 60 % fewer L1 misses for 13 % more
 // instructions); a pass streams one material's arrays, and the row values passed between the
 // passes (PatchData::lagrangian_row) stay in L1. One material runs the same steps fused, cell by
-// cell. Every cell sees the same operations in the same order either way (the sums over the
-// materials in material order), so the results are bitwise the same; the failure reported is the
-// first in (cell, material) order.
+// cell. A patch without blocked cells or sources runs passes (A) and (B), or the fused cells, on
+// pairs of cells, one per lane of a Pair (callgrind, 2D 256², one material: 343 -> 219
+// instructions per cell step). Every cell sees the same operations in the same order either way
+// (the sums over the materials in material order), so the results are bitwise the same; the
+// failure reported is the first in (cell, material) order.
 template <int Dim, int N>
 void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   const PatchLayout& l = patch.layout;
@@ -111,6 +114,8 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   const std::uint8_t* blocked = patch.blocked.data();
   const double* exchange = momentum_exchange.data();
   const double* heat = heat_exchange.data();
+  // A patch without blocked cells or sources runs its cells in pairs.
+  const bool paired = !patch.any_blocked && !sources_on;
   // Each face pressure is computed once, by the cell below the face (the same call with the same
   // values as the cell above would make): carried along the row (x), kept for the next row (y)
   // and the next plane (z); a blocked cell below computes nothing, so the cell above does.
@@ -137,6 +142,13 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
   };
   struct MaterialValues {
     double mass, energy, theta, mom[Dim], correction;
+  };
+  // The same for two cells of a row (the paired loops; the sources' volume is 0.0 there).
+  struct PairCell {
+    Pair pc, pc_lo, pc_hi, sum_theta, pf_lo[Dim], pf_hi[Dim];
+  };
+  struct PairMaterial {
+    Pair mass, energy, theta, mom[Dim], correction, volume;
   };
   for (int k = 0; k < l.cells[2]; ++k)
     for (int j = 0; j < l.cells[1]; ++j) {
@@ -399,24 +411,232 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         }
         return true;
       };
+      // Cells i and i + 1 of a row of a patch without blocked cells or sources, each a lane of a
+      // Pair (simd_pair.hpp): pressures(), lagrangian_values() and store() with their branches as
+      // selects, the same IEEE operations in the same order per lane (bitwise the cell's results).
+      // (A) The weights, the cell pressures at the faces' levels and the face pressures; the
+      // caller passes the high faces on (pass_faces) once the pair is kept.
+      auto pair_pressures = [&](int i, auto time_centred_c) __attribute__((always_inline)) {
+        constexpr bool centred = decltype(time_centred_c)::value;
+        const std::size_t c = row_start + std::size_t(i);
+        const Pair zero = splat_pair(0.0);
+        PairCell v;
+        const Pair pn = load_pair(new_p + c);
+        const Pair po = centred ? load_pair(old_p + c) : zero;
+        auto at_level = [&](Pair w) { return w > zero ? pn + 0.5 * w * (po - pn) : pn; };
+        Pair centred_lo[Dim], centred_hi[Dim];
+        for (int a = 0; a < Dim; ++a) centred_lo[a] = centred_hi[a] = zero;
+        v.pc = v.pc_lo = v.pc_hi = pn;
+        if constexpr (centred) {
+          const Pair w_cell = load_pair(centring + c);
+          const PairMask active = w_cell > zero;
+          Pair w_min = w_cell;
+          for (int a = 0; a < Dim; ++a) {
+            const Pair w_below = load_pair(centring + c - stride[a]), w_above = load_pair(centring + c + stride[a]);
+            centred_lo[a] = active ? (w_cell < w_below ? w_cell : w_below) : zero;  // std::min(w_below, w_cell)
+            centred_hi[a] = active ? (w_above < w_cell ? w_above : w_cell) : zero;  // std::min(w_cell, w_above)
+            w_min = centred_lo[a] < w_min ? centred_lo[a] : w_min;                  // std::min({w_min, lo, hi})
+            w_min = centred_hi[a] < w_min ? centred_hi[a] : w_min;
+          }
+          v.pc = at_level(w_min);
+          v.pc_lo = at_level(centred_lo[0]);
+          v.pc_hi = at_level(centred_hi[0]);
+        }
+        // face_pressure_at() between L = lo and R = hi (neither blocked) at weight w.
+        auto face = [&](std::size_t lo, std::size_t hi, Pair w) {
+          const Pair pn_l = load_pair(new_p + lo), pn_r = load_pair(new_p + hi);
+          const Pair rho_l = load_pair(sum_rho + lo), rho_r = load_pair(sum_rho + hi);
+          const Pair share = rho_l / (rho_l + rho_r);
+          const Pair plain = pn_l + (pn_r - pn_l) * share;
+          if constexpr (!centred) return plain;
+          const Pair h = 0.5 * w;
+          const Pair pl = pn_l + h * (load_pair(old_p + lo) - pn_l), pr = pn_r + h * (load_pair(old_p + hi) - pn_r);
+          return w > zero ? pl + (pr - pl) * share : plain;
+        };
+        for (int a = 0; a < Dim; ++a) v.pf_hi[a] = face(c, c + stride[a], centred_hi[a]);
+        v.pf_lo[0] = Pair{pf_carry, v.pf_hi[0][0]};
+        if constexpr (Dim > 1) v.pf_lo[1] = j > 0 ? load_pair(pf_row + i) : face(c - stride[1], c, centred_lo[1]);
+        if constexpr (Dim > 2) {
+          const std::size_t plane_index = std::size_t(i) + row_cells * std::size_t(j);
+          v.pf_lo[2] = k > 0 ? load_pair(pf_plane + plane_index) : face(c - stride[2], c, centred_lo[2]);
+        }
+        Pair sum_theta = zero;
+        for (std::size_t m = 0; m < n; ++m) sum_theta += load_pair(arr[m].fraction + c);
+        v.sum_theta = sum_theta;
+        return v;
+      };
+      auto pass_faces = [&](int i, const PairCell& v) __attribute__((always_inline)) {
+        pf_carry = v.pf_hi[0][1];
+        if constexpr (Dim > 1) store_pair(pf_row + i, v.pf_hi[1]);
+        if constexpr (Dim > 2) store_pair(pf_plane + std::size_t(i) + row_cells * std::size_t(j), v.pf_hi[2]);
+      };
+      // (B) Material m's Lagrangian values before the exchange (no sources: its volume is 0.0).
+      auto pair_values = [&](std::size_t m, int i, const PairCell& v, auto axisymmetric_c) __attribute__((always_inline)) {
+        constexpr bool hoop = decltype(axisymmetric_c)::value;
+        const std::size_t c = row_start + std::size_t(i);
+        const Arrays& x = arr[m];
+        const Pair zero = splat_pair(0.0);
+        PairMaterial out;
+        const Pair volume = load_pair(patch.cell_volume.data() + c);
+        const Pair sum_d = load_pair(patch.divergence.data() + c);
+        const Pair sum_tk = load_pair(patch.sum_theta_kappa.data() + c);
+        const Pair th = load_pair(x.fraction + c);
+        Pair area_lo[Dim], area_hi[Dim];
+        for (int a = 0; a < Dim; ++a) {
+          area_lo[a] = load_pair(area[a] + i);
+          area_hi[a] = a == 0 ? load_pair(area[0] + i + 1) : area_lo[a];
+        }
+        const Pair m0 = load_pair(x.rho + c) * volume;
+        // θ/Σθ; one material: Σθ = 0.0 + θ, and θ/θ is exactly the fused cell's 1.0 where θ is
+        // finite and not 0 (its NaN elsewhere), so the division is the select.
+        const Pair weight = th / v.sum_theta;
+        const Pair ml = m0;
+        Pair ke = zero, gu = zero;
+        for (int a = 0; a < Dim; ++a) {
+          const Pair u = load_pair(x.vel[a] + c);
+          ke += u * u;
+          gu += gv[std::size_t(a)] * m0 * u;
+          Pair force;
+          if (hoop && a == 0) force = -dt * weight * (area_hi[0] * (v.pf_hi[0] - v.pc_hi) - area_lo[0] * (v.pf_lo[0] - v.pc_lo));
+          else force = -dt * weight * area_lo[a] * (v.pf_hi[a] - v.pf_lo[a]);
+          out.mom[a] = m0 * u + force + m0 * gv[std::size_t(a)] * dt;
+        }
+        Pair work = zero, d = zero;
+        for (int a = 0; a < Dim; ++a) {
+          const std::size_t up = c + stride[a];
+          const Pair flux_lo = area_lo[a] * load_pair(x.face_theta[a] + c) * load_pair(x.face_u[a] + c);
+          const Pair flux_hi = area_hi[a] * load_pair(x.face_theta[a] + up) * load_pair(x.face_u[a] + up);
+          work += flux_hi * v.pf_hi[a] - flux_lo * v.pf_lo[a];
+          d += flux_lo - flux_hi;
+        }
+        work *= -dt;
+        d *= dt;
+        // θκ/Σθκ; one material: Σθκ/Σθκ, likewise exactly 1 where positive and finite.
+        const Pair f_theta = sum_tk > zero ? (single ? sum_tk : load_pair(x.theta_kappa + c)) / sum_tk : zero;
+        const Pair e0 = load_pair(x.e + c);
+        const Pair e_flux = m0 * (e0 + 0.5 * ke) + work + v.pc * (f_theta * sum_d - d) + dt * gu + 0.5 * m0 * g2 * dt * dt;
+        Pair mom2 = zero;
+        for (int a = 0; a < Dim; ++a) mom2 += out.mom[a] * out.mom[a];
+        out.energy = m0 * e0 + v.pc * f_theta * sum_d + (ml > zero ? 0.5 * mom2 / ml : zero);
+        out.correction = e_flux - out.energy;
+        out.volume = load_pair(x.state_fraction + c) * volume - f_theta * (sum_d + 0.0);
+        out.mass = ml;
+        out.theta = th;
+        return out;
+      };
+      // One material: the pair's cells fused; false, with nothing written, where a lane would fail
+      // (the fused cells then redo the pair and note the failure).
+      auto fused_pair = [&](int i, auto time_centred_c, auto axisymmetric_c) __attribute__((always_inline)) -> bool {
+        const std::size_t c = row_start + std::size_t(i);
+        const Arrays& x = arr[0];
+        const Pair zero = splat_pair(0.0);
+        const PairCell v = pair_pressures(i, time_centred_c);
+        const PairMaterial out = pair_values(0, i, v, axisymmetric_c);
+        const Pair ml = out.mass;
+        // (D) store(): the checks first.
+        const PairMask has_mass = ml > zero;
+        Pair u[Dim], u2 = zero;
+        for (int a = 0; a < Dim; ++a) {
+          u[a] = has_mass ? out.mom[a] / ml : zero;
+          u2 += u[a] * u[a];
+        }
+        const Pair internal = out.energy / ml - 0.5 * u2;
+        if (!all_lanes((ml >= zero) & (finite_pair(internal) | ~has_mass))) return false;
+        store_pair(x.volume + c, out.volume);
+        store_pair(patch.energy_correction.data() + c, 0.0 + out.correction);
+        store_pair(x.mass + c, ml);
+        store_pair(x.total_energy + c, out.energy);
+        for (int a = 0; a < Dim; ++a) {
+          store_pair(x.momentum[a] + c, out.mom[a]);
+          store_pair(x.lag_velocity[a] + c, u[a]);
+        }
+        store_pair(x.lag_density + c, has_mass ? ml / load_pair(patch.cell_volume.data() + c) : zero);
+        store_pair(x.lag_energy + c, has_mass ? internal : zero);
+        store_pair(x.lag_volume + c, has_mass ? out.volume / ml : zero);
+        pass_faces(i, v);
+        return true;
+      };
+      // The levels as compile-time constants for the paired loops.
+      auto with_levels = [&](auto f) {
+        if (time_centred) axisymmetric ? f(std::true_type{}, std::true_type{}) : f(std::true_type{}, std::false_type{});
+        else axisymmetric ? f(std::false_type{}, std::true_type{}) : f(std::false_type{}, std::false_type{});
+      };
       if constexpr (single) {
         // One material streams few enough arrays for one fused loop (its values stay in registers);
         // 0.0 + x as the sums over materials start (bitwise the same as the passes).
-        for (int i = 0; i < l.cells[0]; ++i) {
+        auto fused_cell = [&](int i) __attribute__((always_inline)) -> bool {
           const std::size_t c = row_start + std::size_t(i);
-          if (blocked[c]) continue;
+          if (blocked[c]) return true;
           const MaterialValues v = lagrangian_values(0, i, c, pressures(i, c));
           patch.energy_correction[c] = 0.0 + v.correction;
-          if (!store(0, i, c, v.mass, v.energy, v.mom, 0.0 + v.mass, nullptr, 0.0)) break;
+          return store(0, i, c, v.mass, v.energy, v.mom, 0.0 + v.mass, nullptr, 0.0);
+        };
+        int i = 0;
+        if (paired) {
+          // Cell 0 computes its low x face; then pairs, each lane the fused cell's operations.
+          i = l.cells[0] > 0 && fused_cell(0) ? 1 : l.cells[0];
+          with_levels([&](auto time_centred_c, auto axisymmetric_c) {
+            for (; i + 1 < l.cells[0]; i += 2)
+              if (!fused_pair(i, time_centred_c, axisymmetric_c)) break;
+          });
         }
+        // The rest of the row (its last cell, a pair with a failure, a patch with blocked cells or sources).
+        for (; i < l.cells[0]; ++i)
+          if (!fused_cell(i)) break;
       } else {
-        for (int i = 0; i < l.cells[0]; ++i)
-          if (!blocked[row_start + std::size_t(i)]) put_cell(i, pressures(i, row_start + std::size_t(i)));
-        for (std::size_t m = 0; m < n; ++m)
-          for (int i = 0; i < l.cells[0]; ++i) {
-            const std::size_t c = row_start + std::size_t(i);
-            if (!blocked[c]) put_material(m, i, lagrangian_values(m, i, c, get_cell(i)));
+        // Passes (A) and (B) on pairs of cells where the patch allows (cell 0 of (A) alone: it
+        // computes its low x face; an odd last cell alone), the row values as pairs.
+        if (paired) with_levels([&](auto time_centred_c, auto axisymmetric_c) {
+          int i = 0;
+          if (l.cells[0] > 0) put_cell(0, pressures(0, row_start));
+          for (i = 1; i + 1 < l.cells[0]; i += 2) {
+            const PairCell v = pair_pressures(i, time_centred_c);
+            pass_faces(i, v);
+            store_pair(pc_row + i, v.pc);
+            store_pair(pc_lo_row + i, v.pc_lo);
+            store_pair(pc_hi_row + i, v.pc_hi);
+            store_pair(sum_theta_row + i, v.sum_theta);
+            store_pair(mass_volume_row + i, splat_pair(0.0));
+            for (int a = 0; a < Dim; ++a) {
+              store_pair(pf_lo_row[a] + i, v.pf_lo[a]);
+              store_pair(pf_hi_row[a] + i, v.pf_hi[a]);
+            }
+            store_pair(correction_row + i, splat_pair(0.0));
+            store_pair(total_mass_row + i, splat_pair(0.0));
           }
+          for (; i < l.cells[0]; ++i) put_cell(i, pressures(i, row_start + std::size_t(i)));
+          for (std::size_t m = 0; m < n; ++m) {
+            for (i = 0; i + 1 < l.cells[0]; i += 2) {
+              PairCell v;
+              v.pc = load_pair(pc_row + i);
+              v.pc_lo = load_pair(pc_lo_row + i);
+              v.pc_hi = load_pair(pc_hi_row + i);
+              v.sum_theta = load_pair(sum_theta_row + i);
+              for (int a = 0; a < Dim; ++a) {
+                v.pf_lo[a] = load_pair(pf_lo_row[a] + i);
+                v.pf_hi[a] = load_pair(pf_hi_row[a] + i);
+              }
+              const PairMaterial out = pair_values(m, i, v, axisymmetric_c);
+              store_pair(arr[m].volume + row_start + std::size_t(i), out.volume);
+              store_pair(material_row(m, 0) + i, out.mass);
+              store_pair(material_row(m, 1) + i, out.energy);
+              store_pair(material_row(m, 2) + i, out.theta);
+              for (int a = 0; a < Dim; ++a) store_pair(material_row(m, 3 + std::size_t(a)) + i, out.mom[a]);
+              store_pair(correction_row + i, load_pair(correction_row + i) + out.correction);
+              store_pair(total_mass_row + i, load_pair(total_mass_row + i) + out.mass);
+            }
+            for (; i < l.cells[0]; ++i) put_material(m, i, lagrangian_values(m, i, row_start + std::size_t(i), get_cell(i)));
+          }
+        });
+        else {
+          for (int i = 0; i < l.cells[0]; ++i)
+            if (!blocked[row_start + std::size_t(i)]) put_cell(i, pressures(i, row_start + std::size_t(i)));
+          for (std::size_t m = 0; m < n; ++m)
+            for (int i = 0; i < l.cells[0]; ++i) {
+              const std::size_t c = row_start + std::size_t(i);
+              if (!blocked[c]) put_material(m, i, lagrangian_values(m, i, c, get_cell(i)));
+            }
+        }
         for (int i = 0; i < l.cells[0]; ++i)
           if (!blocked[row_start + std::size_t(i)]) exchange_values(i, row_start + std::size_t(i));
         for (std::size_t m = 0; m < n; ++m) {

@@ -56,4 +56,13 @@ inline Pair limited_difference_pair(Pair a, Pair b) {
   return a * b <= zero ? zero : signed_m;
 }
 
+// Both lanes of a pair set to x.
+inline Pair splat_pair(double x) { return Pair{x, x}; }
+
+// std::isfinite lane by lane: |x| <= DBL_MAX (the compiler's __DBL_MAX__) is false for ±inf and NaN.
+inline PairMask finite_pair(Pair x) { return abs_pair(x) <= splat_pair(__DBL_MAX__); }
+
+// Whether every lane of a mask is set (a comparison's lanes are all ones or all zeros).
+inline bool all_lanes(PairMask m) { return (m[0] & m[1]) != 0; }
+
 }  // namespace bcf::mpmice
