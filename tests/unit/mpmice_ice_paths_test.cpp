@@ -137,8 +137,9 @@ double worst_split_difference(const Problem& p) {
 // Newton solve to |Σθ − 1| <= 1e-12 against the single material's direct EOS call) and the round-off
 // of the exchange pass: measured 1.0e-12 in every problem here, the fractions' 2θ − 1 at the
 // equilibration's tolerance. A term evaluated differently in one path shows at the size of the
-// term: the gravity work left out of one path moves the energies by ~1e-5 relative. 1e-10 sits
-// 100 times above the round-off and far below any such term.
+// term: the gravity work dt·g·(mu) left out of the one-material path only (tried) moves the
+// fields by 4.0e-3 to 4.7e-3 relative in all five problems. 1e-10 sits 100 times above the
+// round-off and far below any such term.
 constexpr double split_tolerance = 1e-10;
 
 TEST(MpmiceIcePaths, SplitGasMatchesSingle2D) { EXPECT_LT(worst_split_difference({}), split_tolerance); }
