@@ -17,14 +17,6 @@
 
 namespace bcf::mpmice {
 
-// Unaligned Pair loads and stores through a vector-of-double type, which aliases doubles only:
-// after simd_pair.hpp's memcpy store_pair the compiler must assume any object changed and
-// reloaded the arrays' pointers (perf, 2D 256², one material, two runs each: the kernel's share
-// of the step 25.0-25.6 % cell by cell, 28.5-34.3 % paired with memcpy stores, 23.7-25.7 % with these).
-using UnalignedPair = double __attribute__((vector_size(16), aligned(8)));
-static inline void put_pair(double* p, Pair v) { *reinterpret_cast<UnalignedPair*>(p) = v; }
-static inline Pair get_pair(const double* p) { return *reinterpret_cast<const UnalignedPair*>(p); }
-
 // The face pressure (step 4, §1.6) between cells L (low) and R = L + stride (high):
 // P_f = P_L + (P_R − P_L) ρ_L/(ρ_L + ρ_R), or the open side's pressure next to a blocked cell.
 // The Lagrangian kernel evaluates it once per face, in the cell below the face, and hands it to
@@ -429,18 +421,18 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         const std::size_t c = row_start + std::size_t(i);
         const Pair zero = splat_pair(0.0);
         PairCell v;
-        const Pair pn = get_pair(new_p + c);
-        const Pair po = centred ? get_pair(old_p + c) : zero;
+        const Pair pn = load_pair(new_p + c);
+        const Pair po = centred ? load_pair(old_p + c) : zero;
         auto at_level = [&](Pair w) { return w > zero ? pn + 0.5 * w * (po - pn) : pn; };
         Pair centred_lo[Dim], centred_hi[Dim];
         for (int a = 0; a < Dim; ++a) centred_lo[a] = centred_hi[a] = zero;
         v.pc = v.pc_lo = v.pc_hi = pn;
         if constexpr (centred) {
-          const Pair w_cell = get_pair(centring + c);
+          const Pair w_cell = load_pair(centring + c);
           const PairMask active = w_cell > zero;
           Pair w_min = w_cell;
           for (int a = 0; a < Dim; ++a) {
-            const Pair w_below = get_pair(centring + c - stride[a]), w_above = get_pair(centring + c + stride[a]);
+            const Pair w_below = load_pair(centring + c - stride[a]), w_above = load_pair(centring + c + stride[a]);
             centred_lo[a] = active ? (w_cell < w_below ? w_cell : w_below) : zero;  // std::min(w_below, w_cell)
             centred_hi[a] = active ? (w_above < w_cell ? w_above : w_cell) : zero;  // std::min(w_cell, w_above)
             w_min = centred_lo[a] < w_min ? centred_lo[a] : w_min;                  // std::min({w_min, lo, hi})
@@ -452,31 +444,31 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         }
         // face_pressure_at() between L = lo and R = hi (neither blocked) at weight w.
         auto face = [&](std::size_t lo, std::size_t hi, Pair w) {
-          const Pair pn_l = get_pair(new_p + lo), pn_r = get_pair(new_p + hi);
-          const Pair rho_l = get_pair(sum_rho + lo), rho_r = get_pair(sum_rho + hi);
+          const Pair pn_l = load_pair(new_p + lo), pn_r = load_pair(new_p + hi);
+          const Pair rho_l = load_pair(sum_rho + lo), rho_r = load_pair(sum_rho + hi);
           const Pair share = rho_l / (rho_l + rho_r);
           const Pair plain = pn_l + (pn_r - pn_l) * share;
           if constexpr (!centred) return plain;
           const Pair h = 0.5 * w;
-          const Pair pl = pn_l + h * (get_pair(old_p + lo) - pn_l), pr = pn_r + h * (get_pair(old_p + hi) - pn_r);
+          const Pair pl = pn_l + h * (load_pair(old_p + lo) - pn_l), pr = pn_r + h * (load_pair(old_p + hi) - pn_r);
           return w > zero ? pl + (pr - pl) * share : plain;
         };
         for (int a = 0; a < Dim; ++a) v.pf_hi[a] = face(c, c + stride[a], centred_hi[a]);
         v.pf_lo[0] = Pair{pf_carry, v.pf_hi[0][0]};
-        if constexpr (Dim > 1) v.pf_lo[1] = j > 0 ? get_pair(pf_row + i) : face(c - stride[1], c, centred_lo[1]);
+        if constexpr (Dim > 1) v.pf_lo[1] = j > 0 ? load_pair(pf_row + i) : face(c - stride[1], c, centred_lo[1]);
         if constexpr (Dim > 2) {
           const std::size_t plane_index = std::size_t(i) + row_cells * std::size_t(j);
-          v.pf_lo[2] = k > 0 ? get_pair(pf_plane + plane_index) : face(c - stride[2], c, centred_lo[2]);
+          v.pf_lo[2] = k > 0 ? load_pair(pf_plane + plane_index) : face(c - stride[2], c, centred_lo[2]);
         }
         Pair sum_theta = zero;
-        for (std::size_t m = 0; m < n; ++m) sum_theta += get_pair(arr[m].fraction + c);
+        for (std::size_t m = 0; m < n; ++m) sum_theta += load_pair(arr[m].fraction + c);
         v.sum_theta = sum_theta;
         return v;
       };
       auto pass_faces = [&](int i, const PairCell& v) __attribute__((always_inline)) {
         pf_carry = v.pf_hi[0][1];
-        if constexpr (Dim > 1) put_pair(pf_row + i, v.pf_hi[1]);
-        if constexpr (Dim > 2) put_pair(pf_plane + std::size_t(i) + row_cells * std::size_t(j), v.pf_hi[2]);
+        if constexpr (Dim > 1) store_pair(pf_row + i, v.pf_hi[1]);
+        if constexpr (Dim > 2) store_pair(pf_plane + std::size_t(i) + row_cells * std::size_t(j), v.pf_hi[2]);
       };
       // (B) Material m's Lagrangian values before the exchange (no sources: its volume is 0.0).
       auto pair_values = [&](std::size_t m, int i, const PairCell& v, auto axisymmetric_c) __attribute__((always_inline)) {
@@ -485,23 +477,23 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         const Arrays& x = arr[m];
         const Pair zero = splat_pair(0.0);
         PairMaterial out;
-        const Pair volume = get_pair(patch.cell_volume.data() + c);
-        const Pair sum_d = get_pair(patch.divergence.data() + c);
-        const Pair sum_tk = get_pair(patch.sum_theta_kappa.data() + c);
-        const Pair th = get_pair(x.fraction + c);
+        const Pair volume = load_pair(patch.cell_volume.data() + c);
+        const Pair sum_d = load_pair(patch.divergence.data() + c);
+        const Pair sum_tk = load_pair(patch.sum_theta_kappa.data() + c);
+        const Pair th = load_pair(x.fraction + c);
         Pair area_lo[Dim], area_hi[Dim];
         for (int a = 0; a < Dim; ++a) {
-          area_lo[a] = get_pair(area[a] + i);
-          area_hi[a] = a == 0 ? get_pair(area[0] + i + 1) : area_lo[a];
+          area_lo[a] = load_pair(area[a] + i);
+          area_hi[a] = a == 0 ? load_pair(area[0] + i + 1) : area_lo[a];
         }
-        const Pair m0 = get_pair(x.rho + c) * volume;
+        const Pair m0 = load_pair(x.rho + c) * volume;
         // θ/Σθ; one material: Σθ = 0.0 + θ, and θ/θ is exactly the fused cell's 1.0 where θ is
         // finite and not 0 (its NaN elsewhere), so the division is the select.
         const Pair weight = th / v.sum_theta;
         const Pair ml = m0;
         Pair ke = zero, gu = zero;
         for (int a = 0; a < Dim; ++a) {
-          const Pair u = get_pair(x.vel[a] + c);
+          const Pair u = load_pair(x.vel[a] + c);
           ke += u * u;
           gu += gv[std::size_t(a)] * m0 * u;
           Pair force;
@@ -512,22 +504,22 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         Pair work = zero, d = zero;
         for (int a = 0; a < Dim; ++a) {
           const std::size_t up = c + stride[a];
-          const Pair flux_lo = area_lo[a] * get_pair(x.face_theta[a] + c) * get_pair(x.face_u[a] + c);
-          const Pair flux_hi = area_hi[a] * get_pair(x.face_theta[a] + up) * get_pair(x.face_u[a] + up);
+          const Pair flux_lo = area_lo[a] * load_pair(x.face_theta[a] + c) * load_pair(x.face_u[a] + c);
+          const Pair flux_hi = area_hi[a] * load_pair(x.face_theta[a] + up) * load_pair(x.face_u[a] + up);
           work += flux_hi * v.pf_hi[a] - flux_lo * v.pf_lo[a];
           d += flux_lo - flux_hi;
         }
         work *= -dt;
         d *= dt;
         // θκ/Σθκ; one material: Σθκ/Σθκ, likewise exactly 1 where positive and finite.
-        const Pair f_theta = sum_tk > zero ? (single ? sum_tk : get_pair(x.theta_kappa + c)) / sum_tk : zero;
-        const Pair e0 = get_pair(x.e + c);
+        const Pair f_theta = sum_tk > zero ? (single ? sum_tk : load_pair(x.theta_kappa + c)) / sum_tk : zero;
+        const Pair e0 = load_pair(x.e + c);
         const Pair e_flux = m0 * (e0 + 0.5 * ke) + work + v.pc * (f_theta * sum_d - d) + dt * gu + 0.5 * m0 * g2 * dt * dt;
         Pair mom2 = zero;
         for (int a = 0; a < Dim; ++a) mom2 += out.mom[a] * out.mom[a];
         out.energy = m0 * e0 + v.pc * f_theta * sum_d + (ml > zero ? 0.5 * mom2 / ml : zero);
         out.correction = e_flux - out.energy;
-        out.volume = get_pair(x.state_fraction + c) * volume - f_theta * (sum_d + 0.0);
+        out.volume = load_pair(x.state_fraction + c) * volume - f_theta * (sum_d + 0.0);
         out.mass = ml;
         out.theta = th;
         return out;
@@ -550,17 +542,17 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
         }
         const Pair internal = out.energy / ml - 0.5 * u2;
         if (!all_lanes((ml >= zero) & (finite_pair(internal) | ~has_mass))) return false;
-        put_pair(x.volume + c, out.volume);
-        put_pair(patch.energy_correction.data() + c, 0.0 + out.correction);
-        put_pair(x.mass + c, ml);
-        put_pair(x.total_energy + c, out.energy);
+        store_pair(x.volume + c, out.volume);
+        store_pair(patch.energy_correction.data() + c, 0.0 + out.correction);
+        store_pair(x.mass + c, ml);
+        store_pair(x.total_energy + c, out.energy);
         for (int a = 0; a < Dim; ++a) {
-          put_pair(x.momentum[a] + c, out.mom[a]);
-          put_pair(x.lag_velocity[a] + c, u[a]);
+          store_pair(x.momentum[a] + c, out.mom[a]);
+          store_pair(x.lag_velocity[a] + c, u[a]);
         }
-        put_pair(x.lag_density + c, has_mass ? ml / get_pair(patch.cell_volume.data() + c) : zero);
-        put_pair(x.lag_energy + c, has_mass ? internal : zero);
-        put_pair(x.lag_volume + c, has_mass ? out.volume / ml : zero);
+        store_pair(x.lag_density + c, has_mass ? ml / load_pair(patch.cell_volume.data() + c) : zero);
+        store_pair(x.lag_energy + c, has_mass ? internal : zero);
+        store_pair(x.lag_volume + c, has_mass ? out.volume / ml : zero);
         pass_faces(i, v);
         return true;
       };
@@ -600,38 +592,38 @@ void IceSolver::Impl::lagrangian_kernel(PatchData& patch, double dt) {
           for (i = 1; i + 1 < l.cells[0]; i += 2) {
             const PairCell v = pair_pressures(i, time_centred_c);
             pass_faces(i, v);
-            put_pair(pc_row + i, v.pc);
-            put_pair(pc_lo_row + i, v.pc_lo);
-            put_pair(pc_hi_row + i, v.pc_hi);
-            put_pair(sum_theta_row + i, v.sum_theta);
-            put_pair(mass_volume_row + i, splat_pair(0.0));
+            store_pair(pc_row + i, v.pc);
+            store_pair(pc_lo_row + i, v.pc_lo);
+            store_pair(pc_hi_row + i, v.pc_hi);
+            store_pair(sum_theta_row + i, v.sum_theta);
+            store_pair(mass_volume_row + i, splat_pair(0.0));
             for (int a = 0; a < Dim; ++a) {
-              put_pair(pf_lo_row[a] + i, v.pf_lo[a]);
-              put_pair(pf_hi_row[a] + i, v.pf_hi[a]);
+              store_pair(pf_lo_row[a] + i, v.pf_lo[a]);
+              store_pair(pf_hi_row[a] + i, v.pf_hi[a]);
             }
-            put_pair(correction_row + i, splat_pair(0.0));
-            put_pair(total_mass_row + i, splat_pair(0.0));
+            store_pair(correction_row + i, splat_pair(0.0));
+            store_pair(total_mass_row + i, splat_pair(0.0));
           }
           for (; i < l.cells[0]; ++i) put_cell(i, pressures(i, row_start + std::size_t(i)));
           for (std::size_t m = 0; m < n; ++m) {
             for (i = 0; i + 1 < l.cells[0]; i += 2) {
               PairCell v;
-              v.pc = get_pair(pc_row + i);
-              v.pc_lo = get_pair(pc_lo_row + i);
-              v.pc_hi = get_pair(pc_hi_row + i);
-              v.sum_theta = get_pair(sum_theta_row + i);
+              v.pc = load_pair(pc_row + i);
+              v.pc_lo = load_pair(pc_lo_row + i);
+              v.pc_hi = load_pair(pc_hi_row + i);
+              v.sum_theta = load_pair(sum_theta_row + i);
               for (int a = 0; a < Dim; ++a) {
-                v.pf_lo[a] = get_pair(pf_lo_row[a] + i);
-                v.pf_hi[a] = get_pair(pf_hi_row[a] + i);
+                v.pf_lo[a] = load_pair(pf_lo_row[a] + i);
+                v.pf_hi[a] = load_pair(pf_hi_row[a] + i);
               }
               const PairMaterial out = pair_values(m, i, v, axisymmetric_c);
-              put_pair(arr[m].volume + row_start + std::size_t(i), out.volume);
-              put_pair(material_row(m, 0) + i, out.mass);
-              put_pair(material_row(m, 1) + i, out.energy);
-              put_pair(material_row(m, 2) + i, out.theta);
-              for (int a = 0; a < Dim; ++a) put_pair(material_row(m, 3 + std::size_t(a)) + i, out.mom[a]);
-              put_pair(correction_row + i, get_pair(correction_row + i) + out.correction);
-              put_pair(total_mass_row + i, get_pair(total_mass_row + i) + out.mass);
+              store_pair(arr[m].volume + row_start + std::size_t(i), out.volume);
+              store_pair(material_row(m, 0) + i, out.mass);
+              store_pair(material_row(m, 1) + i, out.energy);
+              store_pair(material_row(m, 2) + i, out.theta);
+              for (int a = 0; a < Dim; ++a) store_pair(material_row(m, 3 + std::size_t(a)) + i, out.mom[a]);
+              store_pair(correction_row + i, load_pair(correction_row + i) + out.correction);
+              store_pair(total_mass_row + i, load_pair(total_mass_row + i) + out.mass);
             }
             for (; i < l.cells[0]; ++i) put_material(m, i, lagrangian_values(m, i, row_start + std::size_t(i), get_cell(i)));
           }

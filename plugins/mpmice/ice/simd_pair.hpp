@@ -13,13 +13,15 @@ namespace bcf::mpmice {
 using Pair = double __attribute__((vector_size(16)));
 using PairMask = std::int64_t __attribute__((vector_size(16)));
 
-inline Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+// Unaligned loads and stores through a vector-of-double type of alignment 8, which may alias
+// doubles only: a memcpy store counts as a write to any object, after which GCC reloads every
+// array pointer of a kernel from memory (the Lagrangian kernel's share of a 2D step, perf: 28.5-34.3 %
+// with memcpy stores, 23.7-25.7 % with these).
+using UnalignedPair = double __attribute__((vector_size(16), aligned(8)));
 
-inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+inline Pair load_pair(const double* p) { return *reinterpret_cast<const UnalignedPair*>(p); }
+
+inline void store_pair(double* p, Pair v) { *reinterpret_cast<UnalignedPair*>(p) = v; }
 
 // std::sqrt lane by lane (IEEE square root, correctly rounded either way).
 inline Pair sqrt_pair(Pair x) {
