@@ -111,4 +111,12 @@ EquilibrationResult equilibrate(std::span<EquilibrationMaterial> materials, doub
   return result;
 }
 
+bool negative_energy_matters(const materials::EquationOfState& eos, double rho, double e) {
+  try {
+    return eos.pressure(rho, e).dp_de != 0.0;
+  } catch (const SolverError&) {
+    return true;
+  }
+}
+
 }  // namespace bcf::mpmice

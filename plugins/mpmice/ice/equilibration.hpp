@@ -10,13 +10,14 @@
 // trial pressure the EOS cannot invert (SolverError from density()) is treated as too low.
 #include <bcf/sdk/materials.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 
 namespace bcf::mpmice {
 
 // A material whose volume fraction in a mixed cell is below this is a volume trace there
-// (IceSolver's equilibration pass, ice_solver.cpp): it keeps its advected volume, ρ° = m / (m v),
+// (IceSolver's equilibration pass, ice_equilibrate.cpp): it keeps its advected volume, ρ° = m / (m v),
 // is not relaxed to the cell's pressure and does not compress (c = 0, like a mass trace); the
 // other materials fill the rest of the cell. Why: a gas trace in a liquid that the equilibrium
 // relaxes instantly fills any tension deficit of the liquid (the contact's start-up puts the
@@ -52,5 +53,18 @@ struct EquilibrationResult {
 // cell (the caller names the cell); returns converged = false.
 EquilibrationResult equilibrate(std::span<EquilibrationMaterial> materials, double pressure_guess,
                                 int max_iterations, double tolerance, double filled_volume = 1.0);
+
+// A negative specific internal energy is an error where the pressure depends on it (a gas whose
+// energy went negative has lost its thermal energy to round-off or a too large step); condensed
+// EOS whose pressure does not depend on e (Murnaghan, the JWL++ reactant) may go below their
+// reference energy harmlessly. Shared by the initial-state checks and the equilibration pass.
+bool negative_energy_matters(const materials::EquationOfState& eos, double rho, double e);
+
+// Tension (P < 0) is physical in a liquid or solid down to its EOS limit (a stiffened gas down
+// to −p∞) and impossible in a gas; the EOS decides: a gas can only give P < 0 with e < 0 (refused
+// by the energy check), a mixture with a gas at P <= 0 has no equilibrium (density() refuses it),
+// and every accepted state must have c² > 0. So a negative pressure is not an error by itself;
+// NaN is.
+inline bool pressure_admissible(double p) { return std::isfinite(p); }
 
 }  // namespace bcf::mpmice

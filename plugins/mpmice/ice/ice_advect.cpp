@@ -435,7 +435,7 @@ bool to_primitive_single_row(IceSolver::Impl& s, PatchData& patch, int j, int k)
       u2 += u * u;
     }
     const double e = energy[i] * inv - 0.5 * u2;
-    // The sign of e is checked in the equilibration, against the EOS (ice_solver.cpp).
+    // The sign of e is checked in the equilibration, against the EOS (ice_equilibrate.cpp).
     if (!std::isfinite(e) && !bad_energy) bad_energy = true, bad_cell = i, bad_value = e;
     rho[i] = m / cell_volume[i];
     esp[i] = e;
@@ -577,7 +577,7 @@ bool IceSolver::Impl::to_primitive_row(PatchData& patch, int j, int k) {
         u2 += u * u;
       }
       const double e = w.total_energy[c] * inv - 0.5 * u2;
-      // The sign of e is checked in the equilibration, against the EOS (ice_solver.cpp).
+      // The sign of e is checked in the equilibration, against the EOS (ice_equilibrate.cpp).
       if (!std::isfinite(e)) return fail(i, int(m), "NaN or infinite specific internal energy after advection", e);
       ns.bulk_density[c] = mass / patch.cell_volume[c];
       ns.specific_energy[c] = e;

@@ -1,8 +1,8 @@
 #pragma once
 // The solver's storage: per patch, per material, one contiguous array per quantity (structure of
 // arrays) over the patch's cells including ghosts, all allocated at construction. Internal to the
-// ICE library (ice_solver.cpp, ice_step.cpp, ice_centring.cpp, ice_lagrangian.cpp, ice_advect*.cpp,
-// ice_outflow.cpp).
+// ICE library (ice_solver.cpp, ice_equilibrate.cpp, ice_step.cpp, ice_centring.cpp,
+// ice_lagrangian.cpp, ice_advect*.cpp, ice_outflow.cpp).
 #include "grid/patch_layout.hpp"
 #include "ice/field_allocator.hpp"
 #include "ice/ice_solver.hpp"
