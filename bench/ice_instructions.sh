@@ -24,7 +24,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-source "$root/bench/cloverleaf_deck.sh"
+source "$root/bench/valgrind_common.sh"
 build=${BUILD:-$root/build/release}
 K=${K:-5}
 configs=("$@")
@@ -36,15 +36,7 @@ done
 if [ -n "${CLOVERLEAF:-}" ] && [ ! -x "$CLOVERLEAF" ]; then
   echo "ice_instructions: CLOVERLEAF=$CLOVERLEAF is not an executable" >&2; exit 1
 fi
-if [ -n "${KEEP:-}" ]; then
-  work=$KEEP && mkdir -p "$work"
-else
-  work=$(mktemp -d /tmp/ice_instructions.XXXXXX) && trap 'rm -rf "$work"' EXIT
-fi
-g++ -std=c++20 -O3 -DNDEBUG -fopenmp -I"$root/bench" -I"$root/plugins/mpmice" -I"$root/framework/include" \
-  -I"$build/framework/include" -isystem "$build/idl/generated" "$root/bench/ice_step_driver.cpp" -o "$work/driver" \
-  -Wl,-rpath,"$build/lib" "$build/plugins/mpmice/libbcf_mpmice_ice.a" "$build/plugins/mpmice/libbcf_mpmice_eos.a" \
-  "$build/lib/libbcf-sdk.so" -lbenchmark -lyaml-cpp
+prepare_ice_driver ice_instructions
 
 # The self counts (instructions in the function itself) of a callgrind file, "count<TAB>name" lines.
 self_counts() {

@@ -42,7 +42,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-source "$root/bench/cloverleaf_deck.sh"
+source "$root/bench/valgrind_common.sh"
 build=${BUILD:-$root/build/release}
 K=${K:-1}
 MODELS=${MODELS:-L3 L2}
@@ -61,15 +61,7 @@ for lib in libbcf_mpmice_ice.a libbcf_mpmice_eos.a; do
   [ -f "$build/plugins/mpmice/$lib" ] || { echo "ice_traffic: $build/plugins/mpmice/$lib missing: build it first" >&2; exit 1; }
 done
 
-if [ -n "${KEEP:-}" ]; then
-  work=$KEEP && mkdir -p "$work"
-else
-  work=$(mktemp -d /tmp/ice_traffic.XXXXXX) && trap 'rm -rf "$work"' EXIT
-fi
-g++ -std=c++20 -O3 -DNDEBUG -fopenmp -I"$root/bench" -I"$root/plugins/mpmice" -I"$root/framework/include" \
-  -I"$build/framework/include" -isystem "$build/idl/generated" "$root/bench/ice_step_driver.cpp" -o "$work/driver" \
-  -Wl,-rpath,"$build/lib" "$build/plugins/mpmice/libbcf_mpmice_ice.a" "$build/plugins/mpmice/libbcf_mpmice_eos.a" \
-  "$build/lib/libbcf-sdk.so" -lbenchmark -lyaml-cpp
+prepare_ice_driver ice_traffic
 
 # Cache models: name, LL geometry (size,associativity,line).
 declare -A ll=([L3]=33554432,16,64 [L2]=1048576,8,64)
@@ -93,7 +85,7 @@ run_one() {  # model dim n materials steps corners
   last_level_counts "$out"
 }
 
-# One simulated run of CloverLeaf on an n² copy of its benchmark deck (bench/cloverleaf_deck.sh).
+# One simulated run of CloverLeaf on an n² copy of its benchmark deck (bench/valgrind_common.sh).
 run_cloverleaf() {  # model n steps
   local deck="$work/clover.$1.$2.$3"
   write_cloverleaf_deck "$deck" "$2" "$3"
